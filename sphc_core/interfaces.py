@@ -90,6 +90,17 @@ class ArtificialViscosity(Model):
         """Signal speed per particle for the CFL condition (m/s)."""
         return cs + mu_max
 
+    #: True when ``particle_factor`` returns factors (the run must have a velocity gradient)
+    uses_particle_factor: ClassVar[bool] = False
+
+    def particle_factor(self, div_v: np.ndarray, curl_v: np.ndarray, cs: np.ndarray,
+                        h: np.ndarray) -> np.ndarray | None:
+        """Per-particle factor f_i in [0, 1] on Pi_ij, the pair using (f_i + f_j) / 2, from
+        the velocity divergence and the magnitude of the curl (1/s), an array pass once per
+        evaluation; None: no factor. Applied by the stress-tensor formulation, which has
+        the velocity gradient."""
+        return None
+
 
 class EquationOfState(Model):
     """p, sound speed, temperature and phase from density and specific internal energy.

@@ -19,7 +19,7 @@ from pydantic import ValidationError
 
 from . import registry
 from .bodies import lattice_points
-from .boundaries import apply_periodic_wrap, make_ghosts
+from .boundaries import apply_periodic_wrap, make_ghosts, reflect_at_walls
 from .deck import Boundary, Deck, MaterialSpec, deck_to_yaml
 from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
@@ -119,6 +119,13 @@ def build_stages(deck: Deck, models: Models) -> list[Stage]:
         from .solid import make_solid_stage
 
         stages.append(make_solid_stage(deck, models))
+    if models.viscosity.uses_particle_factor and not any(
+            getattr(s, "applies_viscosity_factor", False) for s in stages):
+        raise ConfigError(
+            f"viscosity ({deck.viscosity.name}): its per-particle switch needs the velocity "
+            f"gradient of the stress-tensor formulation (a material with strength and "
+            f"solid.formulation: tensor); this deck has "
+            f"{'solid.formulation: ' + deck.solid.formulation if stages else 'no strength'}")
     return stages
 
 
@@ -428,6 +435,9 @@ class Simulation:
         st.x += dt * v_half * act
         if self.boundaries:
             apply_periodic_wrap(self.boundaries, st.x)
+            crossed = reflect_at_walls(self.boundaries, st.x, v_half)
+            if crossed:
+                self.wall_reflections = getattr(self, "wall_reflections", 0) + crossed
         if self.cylindrical:
             self._reflect_at_axis(st.x, v_half)
         v_pred = v_half + half * st.a

@@ -469,7 +469,7 @@ def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damag
                 rm_out[i, a, b] = rtmp[a, b]
 
 
-def tensor_rates(x, v, m, h, rho, p, cs, pm, rm, offsets, nbrs, n_real, visc_coeffs, dim,
+def tensor_rates(x, v, m, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs, dim,
                  use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
@@ -480,8 +480,10 @@ def tensor_rates(x, v, m, h, rho, p, cs, pm, rm, offsets, nbrs, n_real, visc_coe
     de_i/dt = sum_j m_j [(p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W
               - 1/2 v_ij . (P_i + P_j + f^n (R_i + R_j)) . grad_i W]
 
-    Every pair term is antisymmetric (momentum to round-off) and the stress and artificial
-    stress work are split equally between i and j (total energy exact, semi-discrete).
+    Pi_ij carries the viscosity's per-particle factor as (vf_i + vf_j) / 2 (1 without a
+    switch). Every pair term is antisymmetric (momentum to round-off) and the stress and
+    artificial stress work are split equally between i and j (total energy exact,
+    semi-discrete).
     f = W(r / h, 1) / W(q0, 1): kernels scale as W(r, h) = W(r / h, 1) / h^d."""
     inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
     quartic = as_exp == 4.0
@@ -515,6 +517,7 @@ def tensor_rates(x, v, m, h, rho, p, cs, pm, rm, offsets, nbrs, n_real, visc_coe
             dw_r = kernel_dwdr(r, hij, dim) / r
             pi_ij, mu = visc_pi(vr, r2, hij, 0.5 * (rho[i] + rho[j]), 0.5 * (cs[i] + cs[j]),
                                 visc_coeffs)
+            pi_ij *= 0.5 * (vf[i] + vf[j])
             if mu > mu_max:
                 mu_max = mu
             fn = 0.0
@@ -743,6 +746,7 @@ class TensorSolidStage(SolidStageBase):
             opts.kernel_correction != "none", lg, bm)
         s_pred = ctx.extra.get("S", st.extra["S"])
         d_out = self._out_of_plane_rate(sim, ctx)
+        self._visc_factor = ctx.ext(self._viscosity_factor(sim, lg, d_out))
         g = np.zeros(n)
         pm = np.zeros((n, 3, 3))
         rm = np.zeros((n, 3, 3))
@@ -771,6 +775,22 @@ class TensorSolidStage(SolidStageBase):
         self._rm = extend_tensor(rm, ctx.src, sign)
         self._use_as = bool(opts.artificial_stress > 0.0 and np.any(rm != 0.0))
 
+    #: the viscosity's per-particle switch (``particle_factor``) is applied here
+    applies_viscosity_factor = True
+
+    @staticmethod
+    def _viscosity_factor(sim, lg, d_out) -> np.ndarray:
+        """The viscosity's factor from div v = tr L (+ v_r / r in cylindrical runs) and
+        |curl v| (the antisymmetric part of L); ones without a switch."""
+        st = sim.state
+        visc = sim.models.viscosity
+        if not visc.uses_particle_factor:
+            return np.ones(st.n)
+        div = np.trace(lg, axis1=1, axis2=2) + d_out
+        curl = np.sqrt((lg[:, 0, 1] - lg[:, 1, 0]) ** 2 + (lg[:, 0, 2] - lg[:, 2, 0]) ** 2
+                       + (lg[:, 1, 2] - lg[:, 2, 1]) ** 2)
+        return visc.particle_factor(div, curl, st.cs, st.h)
+
     def rates(self, sim, ctx: EvalContext) -> bool:
         st = sim.state
         w, dw = sim.models.kernel.functions()
@@ -785,7 +805,7 @@ class TensorSolidStage(SolidStageBase):
         loop = specialize(tensor_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
                           visc_pi=visc.pair_function())
         loop(ctx.xe, ctx.ve, ctx.ext(st.m), ctx.ext(st.h), ctx.ext(rho_eff), ctx.ext(p_eff),
-             ctx.ext(st.cs), self._pm, self._rm, ctx.nl.offsets, ctx.nl.indices, st.n,
+             ctx.ext(st.cs), self._visc_factor, self._pm, self._rm, ctx.nl.offsets, ctx.nl.indices, st.n,
              visc.coefficients(), self.dim, self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
              st.a, st.dedt, mu_max)

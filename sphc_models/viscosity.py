@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 from pydantic import Field
 
@@ -34,6 +36,11 @@ class MonaghanViscosity(ArtificialViscosity):
         alpha: float = Field(1.0, ge=0.0, le=10.0, description="linear coefficient")
         beta: float = Field(2.0, ge=0.0, le=20.0, description="quadratic coefficient")
         eta: float = Field(0.1, gt=0.0, le=1.0, description="singularity guard, in units of h")
+        switch: Literal["none", "balsara"] = Field(
+            "none", description="'balsara': scale Pi_ij by the Balsara (1995) shear limiter "
+            "|div v| / (|div v| + |curl v| + 1e-4 c/h), which keeps the viscosity in "
+            "compression and removes it from isochoric (shearing, plastic) flow; needs "
+            "solid.formulation tensor")
 
     def pair_function(self):
         return monaghan_pi
@@ -41,6 +48,16 @@ class MonaghanViscosity(ArtificialViscosity):
     def coefficients(self) -> np.ndarray:
         p = self.params
         return np.array([p.alpha, p.beta, p.eta**2], dtype=np.float64)
+
+    @property
+    def uses_particle_factor(self) -> bool:
+        return self.params.switch != "none"
+
+    def particle_factor(self, div_v, curl_v, cs, h):
+        if self.params.switch == "none":
+            return None
+        a = np.abs(div_v)
+        return a / (a + curl_v + 1e-4 * cs / h)
 
     def signal_speed(self, cs, mu_max):
         # Monaghan (1992) time-step form: c + 1.2 (alpha c + beta max mu)
