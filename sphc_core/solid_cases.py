@@ -389,7 +389,7 @@ def taylor_deck(case: TaylorCase, n_radius: int, geometry: str = "3d",
     r0, l0 = 0.5 * case.D0, case.L0
     dx = r0 / n_radius
     t_end = case.t_end_us if t_end_us is None else t_end_us
-    visc = f"viscosity: {viscosity}\n" if viscosity else ""
+    visc = f"viscosity: {viscosity}" if viscosity else ""
     if geometry == "3d":
         lower = ["0 m", "0 m", f"{0.5 * dx!r} m"]
         upper = [f"{r0!r} m", f"{r0!r} m", f"{l0 + 0.5 * dx!r} m"]
@@ -406,7 +406,8 @@ def taylor_deck(case: TaylorCase, n_radius: int, geometry: str = "3d",
     q = lambda items: "[" + ", ".join(f'"{v}"' for v in items) + "]"  # noqa: E731
     return deck(f"""
         geometry: {geometry}
-        {visc}solid: {{formulation: {formulation}{solid_extra}}}
+        {visc}
+        solid: {{formulation: {formulation}{solid_extra}}}
         materials:
           cu: {case.material}
         bodies:
