@@ -6,6 +6,7 @@ docs/solid.md section 4.3 and writes docs/figures/solid_taylor.png.
 
     python validation/solid_taylor.py [--case jc_cu_190] [--n-radius 5 8 10]
         [--cyl-n-radius 5 10 20 40] [--formulation tensor]
+        [--viscosity "{name: monaghan, switch: balsara}"]
 """
 
 from __future__ import annotations
@@ -37,17 +38,21 @@ def main(argv=None):
     ap.add_argument("--cyl-n-radius", type=int, nargs="*", default=[5, 10, 20, 40],
                     help="2-D cylindrical resolutions")
     ap.add_argument("--formulation", default="tensor")
+    ap.add_argument("--viscosity", default="",
+                    help="deck viscosity entry, e.g. '{name: monaghan, switch: balsara}' "
+                         "(default: the deck default, Monaghan alpha 1, beta 2)")
     ap.add_argument("--out", default="docs/figures/solid_taylor.png")
     args = ap.parse_args(argv)
     c = TAYLOR_CASES[args.case]
     print(f"{c.name}: {c.source}")
-    print(f"published L_f/L0 {c.Lf / c.L0:.3f}, D_f/D0 {c.Df / c.D0:.3f}")
+    print(f"published L_f/L0 {c.Lf / c.L0:.3f}, D_f/D0 {c.Df / c.D0:.3f}; viscosity "
+          f"{args.viscosity or 'deck default'}")
     print("| geometry | particles across R0 | particles | L_f/L0 | D_f/D0 | KE_end/KE_0 | CPU |")
     print("|---|---|---|---|---|---|---|")
     results = []
     for geometry, ns in (("cylindrical", args.cyl_n_radius), ("3d", args.n_radius)):
         for n in ns:
-            r = taylor_bar(c, n, geometry, args.formulation)
+            r = taylor_bar(c, n, geometry, args.formulation, viscosity=args.viscosity)
             results.append(r)
             print(row(r), flush=True)
     fig, ax = plt.subplots(1, 2, figsize=(10, 4.5))
