@@ -364,6 +364,8 @@ class TaylorResult:
     length: float          # final length: largest axial coordinate + half a spacing (m)
     diameter: float        # impact-face diameter: 2 (largest radius of the bottom layer + dx/2)
     max_diameter: float    # 2 (largest radius of any particle + dx/2)
+    rim_diameter: float    # 3-D: 2 (mean over 15-degree sectors of the bottom layer's
+    #                        largest radius + dx/2); cylindrical: = diameter
     ke_ratio: float        # kinetic energy at the end over the initial one
     times: np.ndarray
     lengths: np.ndarray
@@ -377,6 +379,10 @@ class TaylorResult:
     @property
     def diameter_error(self) -> float:
         return self.diameter / self.case.Df - 1.0
+
+    @property
+    def rim_diameter_error(self) -> float:
+        return self.rim_diameter / self.case.Df - 1.0
 
 
 def taylor_deck(case: TaylorCase, n_radius: int, geometry: str = "3d",
@@ -460,9 +466,17 @@ def taylor_bar(case: TaylorCase | str = "jc_cu_190", n_radius: int = 5, geometry
     z = st.x[:, axis]
     rad = np.sqrt((st.x[:, :axis] ** 2).sum(axis=1))
     foot = z < z.min() + 0.5 * dx
+    rim_diameter = 2.0 * float(rad[foot].max() + 0.5 * dx)
+    if geometry == "3d":
+        # the cubic lattice leaves a four-fold ripple on the rim (furthest out at 45
+        # degrees); the largest radius is biased up by it, the sector mean is not
+        theta = np.degrees(np.arctan2(st.x[foot, 1], st.x[foot, 0]))
+        sector = np.clip((theta // 15.0).astype(np.int64), 0, 5)
+        rims = [rad[foot][sector == k].max() for k in range(6) if np.any(sector == k)]
+        rim_diameter = 2.0 * (float(np.mean(rims)) + 0.5 * dx)
     return TaylorResult(
         case, geometry, n_radius, length=float(z.max() + 0.5 * dx),
         diameter=2.0 * float(rad[foot].max() + 0.5 * dx),
-        max_diameter=2.0 * float(rad.max() + 0.5 * dx),
+        max_diameter=2.0 * float(rad.max() + 0.5 * dx), rim_diameter=rim_diameter,
         ke_ratio=float(st.kinetic_energy() / ke0), times=np.array(times),
         lengths=np.array(lengths), cpu=time.process_time() - t0, sim=sim)

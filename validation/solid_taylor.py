@@ -26,7 +26,8 @@ def row(r) -> str:
     c = r.case
     return (f"| {r.geometry} | {r.n_radius} | {r.sim.state.n:,} | "
             f"{r.length / c.L0:.3f} ({r.length_error:+.1%}) | "
-            f"{r.diameter / c.D0:.2f} ({r.diameter_error:+.1%}) | {r.ke_ratio:.0e} | "
+            f"{r.diameter / c.D0:.2f} ({r.diameter_error:+.1%}) | "
+            f"{r.rim_diameter / c.D0:.2f} ({r.rim_diameter_error:+.1%}) | {r.ke_ratio:.0e} | "
             f"{r.cpu:.0f} s |")
 
 
@@ -47,8 +48,9 @@ def main(argv=None):
     print(f"{c.name}: {c.source}")
     print(f"published L_f/L0 {c.Lf / c.L0:.3f}, D_f/D0 {c.Df / c.D0:.3f}; viscosity "
           f"{args.viscosity or 'deck default'}")
-    print("| geometry | particles across R0 | particles | L_f/L0 | D_f/D0 | KE_end/KE_0 | CPU |")
-    print("|---|---|---|---|---|---|---|")
+    print("| geometry | particles across R0 | particles | L_f/L0 | D_f/D0 (largest) | "
+          "D_f/D0 (sector mean) | KE_end/KE_0 | CPU |")
+    print("|---|---|---|---|---|---|---|---|")
     results = []
     for geometry, ns in (("cylindrical", args.cyl_n_radius), ("3d", args.n_radius)):
         for n in ns:
