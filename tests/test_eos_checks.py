@@ -188,12 +188,35 @@ def test_check7_compression_guard(mats, name, x_lim):
         p_ref = np.array([reference(xi, r.rho0, r.k0, r.s1, r.alpha_c, r.x_cap, r.u0, r.du,
                                     r.e_tab, r.de_tab)[0] for xi in x])
         assert (p_ref[1:] > 0).all() and (np.diff(p_ref) > 0).all()
-        assert r.x_cap == pytest.approx(0.99 * x_lim, rel=2e-3)
+        # the Hugoniot reference stops where the isentrope's stiffness has halved (2.67
+        # for 2024, past the 40 km/s Hugoniot state), before the Spheral cap
+        assert 2.4 < r.x_cap < 0.99 * x_lim
+        # and the isentrope through (rho0, T0) stiffens all the way, past the cap too: a
+        # falling P_s (from x = 2.75 with the Hugoniot reference up to the Spheral cap) is
+        # a negative bulk modulus, and overlapping particles collapsed there
+        e_s = r.isentrope(x)[0]
+        p_s = evaluate(eos, rho, e_s)[0]
+        assert (np.diff(p_s) > 0).all()
         # a state on (or above) the Hugoniot energy has P >= P_ref > 0
         e_ref = np.array([reference(xi, r.rho0, r.k0, r.s1, r.alpha_c, r.x_cap, r.u0, r.du,
                                     r.e_tab, r.de_tab)[2] for xi in x])
         p_on = evaluate(eos, rho, e_ref * (1 + 1e-9))[0]
         assert (p_on[1:] > 0).all() and np.isfinite(p_on).all()
+
+
+def test_compressed_state_below_the_isentrope_is_not_in_tension(mats):
+    """Kernel overlap can compress a pair of particles that met at p = 0 with no work done,
+    to states far below the isentrope (e = 0 at 3x compression). The sphc EOS gives such a
+    state the pressure of its 1 K floor state, so pressure rises with density at fixed e.
+    With the raw state it fell to the tension cut-off above 3x and pulled the pair in."""
+    mat = mats["2024-T81"]
+    eos = mat.create_eos("sphc")
+    rho0 = mat.model_params("eos", "sphc")["rho0"]
+    x = np.linspace(1.05, 6.0, 200)
+    p, cs, T, _ = evaluate(eos, x * rho0, np.zeros(x.size))
+    assert (np.diff(p) > 0).all() and (p > 0).all()
+    assert (T[x > 1.5] == T[-1]).all()  # at the floor
+    assert (cs > 0.5 * mat.model_params("eos", "sphc")["c0"]).all()
 
 
 # ------------------------------------------------------------------------------- check 8

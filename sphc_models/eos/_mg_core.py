@@ -253,10 +253,31 @@ class Reference:
 
 def build_reference(rho0, c0, s1, g_b, g_1, *, kappa=10.0, alpha_c=0.3, cap=0.99,
                     T0=298.15, n=N_TABLE) -> Reference:
-    """Tabulate the isentrope through (rho0, T0) from x = 1e-12 to the compression cap."""
-    k0 = rho0 * c0 * c0
+    """Tabulate the isentrope through (rho0, T0) from x = 1e-12 to the compression cap.
+
+    The cap is ``cap * S1/(S1 - 1)`` or, if lower, where the isentrope's stiffness
+    dP_s/dln x has fallen to half its largest value. The Hugoniot-referenced isentrope
+    P_s = P_h + Gamma rho (E_s - E_h) turns over as Gamma x eta / 2 nears 1, because the
+    thermal offset from the Hugoniot then outgrows the Hugoniot pressure. For aluminium
+    the stiffness peaks at x = 2.34, is halved at 2.67 (about the 40 km/s Hugoniot
+    state) and P_s falls beyond 2.75. A falling P_s is a negative bulk modulus: a
+    particle pair squeezed there by kernel overlap attracts and collapses."""
     x_cap = cap * s1 / (s1 - 1.0) if s1 > 1.0 else 50.0
     x_cap = min(x_cap, 50.0)
+    ref = _tabulate(rho0, c0, s1, g_b, g_1, kappa, alpha_c, x_cap, T0, n)
+    x = np.exp(ref.u0 + ref.du * np.arange(n))
+    up = x >= 1.0
+    stiff = np.gradient(ref.de_tab[up] * rho0 * x[up], np.log(x[up]))
+    k_max = int(np.argmax(stiff))
+    soft = np.flatnonzero(stiff[k_max:] < 0.5 * stiff[k_max])
+    if soft.size:
+        ref = _tabulate(rho0, c0, s1, g_b, g_1, kappa, alpha_c, float(x[up][k_max + soft[0]]),
+                        T0, n)
+    return ref
+
+
+def _tabulate(rho0, c0, s1, g_b, g_1, kappa, alpha_c, x_cap, T0, n) -> Reference:
+    k0 = rho0 * c0 * c0
     u_lo, u_hi = np.log(X_MIN), np.log(x_cap)
     du = (u_hi - u_lo) / (n - 1)
     # u = 0 (x = 1, the reference state) is node i0 exactly, so T(rho0, E0) = T0 exactly

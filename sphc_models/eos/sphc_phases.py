@@ -242,9 +242,17 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     e_m1 = es + cv * (tm - ts)
     if e < e_m1:  # ---------------------------------------------------------- solid
         t = ts + (e - es) / cv
+        eps = e
         if t < par[I_TFLOOR]:
             t = par[I_TFLOOR]
-        p, c2 = _cond_p(x, rho, e, par, e_tab, de_tab)
+            if x > 1.0:
+                # compressed below the isentrope: no shock or compression gets here (both
+                # do work), only kernel overlap of particles that met with p = 0. The raw
+                # state's thermal term, measured from the Hugoniot, is hugely negative
+                # (tension at 3x compression, which pulls the pair further together); the
+                # floor state's pressure is the cold-curve stiffness it must have
+                eps = es + cv * (t - ts)
+        p, c2 = _cond_p(x, rho, eps, par, e_tab, de_tab)
         if p < par[I_PMIN]:
             p = par[I_PMIN]
         return p, t, SOLID, c2, True
