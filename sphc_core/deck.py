@@ -189,6 +189,12 @@ class SPHOptions(DeckModel):
         description="floor on h as a fraction of each particle's initial h (0: none), as LS-DYNA's "
                     "HMIN: keeps rings that thin far from the axis, and strongly stretched "
                     "material, from dictating the time step")
+    axis_clearance: Dimensionless = Field(
+        0.25, ge=0.0, le=0.5,
+        description="cylindrical runs: a ring's centre is kept at least this many of its h "
+                    "from the axis (a ring of cross-section ~h cannot have its centre on the "
+                    "axis); the ring terms 1/r stay finite. 0.25 h is inside the first "
+                    "lattice ring (0.5 dx = 0.42 h)")
 
 
 class SolidOptions(DeckModel):

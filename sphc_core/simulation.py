@@ -476,12 +476,20 @@ class Simulation:
             np.maximum(st.h, floor, out=st.h)
 
     def _reflect_at_axis(self, x: np.ndarray, v_half: np.ndarray) -> None:
-        """A ring cannot cross the axis: a particle drifted to r <= 0 is mirrored back."""
-        bad = x[:, 0] <= 0.0
+        """A ring cannot cross the axis, nor come closer to it than ``sph.axis_clearance``
+        of its h: there it is mirrored back, radial velocity outwards. Why the clearance:
+        the ring terms go as 1/r (the hoop force p/(rho r), v_r/r, the areal mass
+        m/(2 pi r) and h ~ r^-1/2). A ring under tension pulled towards r = 0 meets no
+        restoring force, and its growing h and areal mass then blow up its neighbours'
+        density (docs/physics.md, "Axis")."""
+        r_min = np.maximum(self.deck.sph.axis_clearance * self.state.h, 1e-6 * self.state.h)
+        bad = x[:, 0] < r_min
         if bad.any():
-            x[bad, 0] = np.maximum(-x[bad, 0], 1e-6 * self.state.h[bad])
+            crossed = x[bad, 0] <= 0.0
+            self.axis_reflections = getattr(self, "axis_reflections", 0) + int(crossed.sum())
+            self.axis_clearances = getattr(self, "axis_clearances", 0) + int(bad.sum())
+            x[bad, 0] = np.maximum(np.abs(x[bad, 0]), r_min[bad])
             v_half[bad, 0] = np.abs(v_half[bad, 0])
-            self.axis_reflections = getattr(self, "axis_reflections", 0) + int(bad.sum())
 
     def _check_finite(self) -> None:
         st = self.state

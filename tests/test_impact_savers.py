@@ -83,8 +83,36 @@ def test_saver_keeps_verdict_and_rear_wall_loading(baseline, which):
         assert log.held_particles > 0 and log.woken_at is not None
     if flags["drop_bodies"]:
         assert log.dropped
-    if flags["absorbing_boundary"]:
-        assert log.absorbed_particles > 0
+    # absorbing: in this deck no particle ever both leaves the region and loses its last
+    # neighbour within 1.6 us (variable h keeps expanding debris in reach), so nothing is
+    # absorbed; the rule is checked on constructed particles below. With the earlier rule
+    # (absorbed on leaving the region) the loading here differed by 0.07% once the axis
+    # clearance changed the debris paths, and by more at 2.4 us: an absorbed particle that
+    # still has neighbours changes the run.
+
+
+def test_absorbing_boundary_takes_only_particles_that_cannot_act_any_more(one_thread):
+    """A particle is absorbed once it is outside the region, moving outwards and out of
+    every active particle's kernel reach; not while it still touches something or is
+    coming back."""
+    sim = Simulation.from_deck(deck_from(DECK))
+    savers = Savers(sim, SaverSpec(hold_rear_wall=False, drop_bodies=False,
+                                   absorbing_boundary=True, margin="0.1 mm"))
+    st = sim.state
+    lo, hi = savers.region
+    reach = savers.support * st.h.max()
+    edge = np.flatnonzero(st.x[:, 0] == st.x[:, 0].max())[0]   # an outer particle of a wall
+    lone, touching, returning = 0, edge, 1
+    st.x[lone] = [hi[0] + 10 * reach, 0.5 * (lo[1] + hi[1])]
+    st.v[lone] = [100.0, 0.0]
+    st.x[touching, 0] = hi[0] + 1e-6          # just outside, its wall neighbours in reach
+    st.v[touching] = [100.0, 0.0]
+    st.x[returning] = [hi[0] + 10 * reach, lo[1]]
+    st.v[returning] = [-100.0, 0.0]
+    savers(sim)
+    assert not st.active[lone] and savers.absorbed[lone]
+    assert st.active[touching] and st.active[returning]
+    assert savers.log.absorbed_particles == 1
 
 
 def test_parked_particles_keep_their_state(one_thread):

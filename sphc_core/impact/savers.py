@@ -18,9 +18,10 @@ callback:
   still add (an acoustic kick in solids, free expansion in fluids). Typical cases: the
   bumper remnant of a Whipple shield once the debris cloud has left it, and ejecta
   flying back upstream.
-- **Absorbing outer boundaries.** Particles that leave the region of interest (the box
-  around the initial bodies grown by ``margin``) are made inactive where they are; their
-  mass and momentum are tallied.
+- **Absorbing outer boundaries.** Particles that have left the region of interest (the
+  box around the initial bodies grown by ``margin``), are moving outwards and have no
+  active particle within a kernel reach are made inactive where they are; their mass and
+  momentum are tallied.
 
 Inactive particles keep position and velocity, so the failure detector still sees
 them (a debris particle absorbed beyond the rear wall still counts as "through"). A run
@@ -214,7 +215,26 @@ class Savers:
     # --- absorbing boundaries -----------------------------------------------------------
     def _absorb(self, st) -> None:
         lo, hi = self.region
-        out = st.active & ~np.all((st.x >= lo) & (st.x <= hi), axis=1)
+        below, above = st.x < lo, st.x > hi
+        out = st.active & np.any(below | above, axis=1)
+        if not out.any():
+            return
+        # absorbed only once it cannot act on the rest: moving outwards through every face
+        # it is beyond, and no active particle within a kernel reach (with a small margin
+        # an escaping particle can still push its neighbours inside the region)
+        leaving = ~np.any((below & (st.v > 0.0)) | (above & (st.v < 0.0)), axis=1)
+        out &= leaving
+        stay = st.active & ~out
+        if out.any() and stay.any():
+            idx_stay = np.flatnonzero(stay)
+            h_max = float(st.h[stay].max())
+            tree = cKDTree(st.x[stay])
+            for i in np.flatnonzero(out):
+                cand = idx_stay[tree.query_ball_point(st.x[i], 0.5 * self.support * (st.h[i] + h_max))]
+                if cand.size:
+                    d = np.sqrt(((st.x[cand] - st.x[i]) ** 2).sum(axis=1))
+                    if np.any(d < 0.5 * self.support * (st.h[i] + st.h[cand])):
+                        out[i] = False
         if not out.any():
             return
         self._park(st, out)
