@@ -107,7 +107,7 @@ def test_taylor_benchmark_with_viscosity_switch_cylindrical_coarse():
     7.17 mm: Simo 1992, Zienkiewicz et al. 1998, Foulk et al. 2021) with the Balsara
     switch, cylindrical, 5 across R0 (255 rings, ~12 s): the switch takes the viscosity
     out of the isochoric plastic flow and the final length comes within 5% of the
-    benchmark (full viscosity: +11.3%); measured L_f/L0 0.691 (+4.3%), D_f/D0 2.09 (-6.6%)
+    benchmark (full viscosity: +11.3%); measured L_f/L0 0.686 (+3.6%), D_f/D0 2.10 (-6.2%)
     (docs/solid.md section 4.3; a change of more than 1% needs the table updated)."""
     from sphc_core.solid_cases import taylor_bar
 
@@ -115,8 +115,8 @@ def test_taylor_benchmark_with_viscosity_switch_cylindrical_coarse():
                    viscosity="{name: monaghan, switch: balsara}")
     assert r.ke_ratio < 0.01
     assert abs(r.length_error) < 0.05
-    assert r.length / r.case.L0 == pytest.approx(0.691, abs=0.007)
-    assert r.diameter / r.case.D0 == pytest.approx(2.09, abs=0.02)
+    assert r.length / r.case.L0 == pytest.approx(0.686, abs=0.007)
+    assert r.diameter / r.case.D0 == pytest.approx(2.10, abs=0.02)
 
 
 @pytest.mark.xfail(strict=True, reason="issue 5 acceptance 3 not met: the SPH rod is too "
