@@ -433,13 +433,14 @@ class Simulation:
         v_half = st.v + half * st.a
         e_half = st.e + half * st.dedt
         st.x += dt * v_half * act
+        if self.cylindrical:
+            # first, so the axis (also a mirror wall in self.boundaries) counts its own
+            self._reflect_at_axis(st.x, v_half)
         if self.boundaries:
             apply_periodic_wrap(self.boundaries, st.x)
             crossed = reflect_at_walls(self.boundaries, st.x, v_half)
             if crossed:
                 self.wall_reflections = getattr(self, "wall_reflections", 0) + crossed
-        if self.cylindrical:
-            self._reflect_at_axis(st.x, v_half)
         v_pred = v_half + half * st.a
         e_pred = e_half + half * st.dedt
         integrated = [(name, rate) for stage in self.stages for name, rate in stage.integrated.items()]
