@@ -227,3 +227,70 @@ def test_an_expanded_fractured_cloud_in_the_hole_does_not_plug_it():
     a = assess(st, target(2))
     assert a.verdict == Verdict.PERFORATED
     assert a.hole_diameter == pytest.approx(12 * DX, abs=2.5 * DX)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_loose_single_particles_leaving_the_rear_are_not_detached_spall(dim):
+    """Single particles knocked off the rear face, each far from the others, are pieces of
+    one particle: below the resolution, so no spall however many there are. Two adjacent
+    ones are a resolved piece and do count."""
+    pts = plate_points(dim)
+    rear_row = pts[:, 1] < -(ROWS - 1) * DX
+    lateral_ok = lateral(pts) < (RADIUS_CELLS - 4) * DX
+    picks = []                                  # > 5 DX apart: separate pieces
+    for i in np.flatnonzero(rear_row & lateral_ok):
+        if all(np.linalg.norm(pts[i] - pts[j]) > 5 * DX for j in picks):
+            picks.append(i)
+        if len(picks) == 6:
+            break
+    picks = np.array(picks)
+    pts[picks, 1] -= 4 * DX
+    st = make_state(pts)
+    wall_rows = np.flatnonzero(st.body == WALL)
+    st.v[wall_rows[picks], 1] = -60.0
+    a = assess(st, target(dim))
+    assert a.verdict == Verdict.HELD
+    assert a.loose_particles == len(picks) and a.detached_particles == 0
+    # a neighbour of the first pick goes with it: now a piece of two particles
+    first = pts[picks[0]]
+    d = np.linalg.norm(pts - first, axis=1)
+    d[picks[0]] = np.inf
+    mate = int(np.argmin(np.where(rear_row, d, np.inf)))
+    pts[mate, 1] -= 4 * DX
+    st = make_state(pts)
+    st.v[wall_rows[picks], 1] = -60.0
+    st.v[wall_rows[mate], 1] = -60.0
+    a = assess(st, target(dim))
+    assert a.verdict == Verdict.DETACHED_SPALL
+    assert a.detached_particles == 2 and a.loose_particles == len(picks) - 1
+
+
+def test_monitor_does_not_stop_while_a_cracked_rear_layer_moves_off():
+    pts = plate_points(2)
+    st = make_state(pts)
+    wall = st.body == WALL
+    layer = wall & (st.x[:, 1] < -(ROWS - 3) * DX) & (lateral(st.x) < (RADIUS_CELLS - 6) * DX)
+    st.extra["damage"] = np.where(layer, 1.0, 0.0)
+    st.v[wall, 1] = -1.0
+    st.t = 1e-7
+
+    class FakeSim:
+        state = st
+
+    mon = FailureMonitor(target(2), FailureSpec(check_every=1e-7), t_end=1e-5)
+    assert mon(FakeSim()) is False                # peak energy recorded
+    st.v[:] = 0.0
+    st.v[layer, 1] = -0.05                        # cracked layer drifting off slowly: settled
+    st.t = 2e-7
+    assert mon(FakeSim()) is True
+    mon = FailureMonitor(target(2), FailureSpec(check_every=1e-7), t_end=1e-5)
+    st.v[wall, 1] = -1.0
+    st.t = 1e-7
+    assert mon(FakeSim()) is False
+    st.v[:] = 0.0
+    st.v[layer, 1] = -0.15                        # little energy, but 0.15 m/s > 0.1 m/s
+    st.t = 2e-7
+    mon.settings = FailureSpec(check_every=1e-7, separation_speed=0.1)
+    assert mon(FakeSim()) is False
+    assert mon.latest.verdict == Verdict.INCIPIENT_SPALL
+    assert mon.latest.crack_separation_speed > 0.1

@@ -24,9 +24,11 @@ The rule (``docs/impact.md``), for a state at one instant:
    - ``perforated``: there is a hole, and material of any body that is not part of the
      main wall lies beyond the rear face (by more than one spacing) moving away faster
      than ``separation_speed``;
-   - ``detached_spall``: at least ``min_fragment_particles`` last-wall particles outside
-     the main wall, in its rear half or beyond, move away from it (normal velocity
-     relative to the main wall's mean above ``separation_speed``);
+   - ``detached_spall``: a piece of the last wall other than the main wall, of at least
+     ``min_fragment_particles`` particles in its rear half or beyond, moves away from it
+     (normal velocity relative to the main wall's mean above ``separation_speed``). The
+     count is per piece: a lone particle is not a resolved fragment (its size is the
+     resolution), so loose single particles, however many, are no spall;
    - ``incipient_spall``: at least ``min_fragment_particles`` fractured particles of the
      main wall lie in its rear half (cracked, not detached);
    - ``held``.
@@ -147,7 +149,12 @@ class Assessment:
     through_max_speed: float
     detached_mass: float
     detached_particles: int
+    #: last-wall particles leaving the rear in pieces too small to count (see the rule)
+    loose_particles: int
     crack_particles: int
+    #: largest normal velocity (m/s) of those fractured rear particles relative to the main
+    #: wall: a cracked layer moving off may still detach
+    crack_separation_speed: float
     main_wall_mass: float
     main_wall_normal_velocity: float
     main_wall_kinetic_energy: float
@@ -276,12 +283,16 @@ def assess(state, wall: TargetWall, settings: FailureSpec | None = None, *,
     y = st.x[:, 1]
     through = ~main & (y < wall.rear - wall.spacing) & (v_n > settings.separation_speed)
     rear_half = y < wall.rear + 0.5 * wall.thickness
-    detached = in_wall & ~main & rear_half & (v_n - main_vn > settings.separation_speed)
+    leaving = in_wall & ~main & rear_half & (v_n - main_vn > settings.separation_speed)
+    # per piece: only pieces with enough leaving particles are resolved spall fragments
+    piece_count = np.bincount(piece[leaving], minlength=st.n)
+    detached = leaving & (piece_count[piece] >= settings.min_fragment_particles)
+    loose = leaving & ~detached
     cracks = main & rear_half & (states == MaterialState.FRACTURED)
 
     if hole > 0 and through.any():
         verdict = Verdict.PERFORATED
-    elif detached.sum() >= settings.min_fragment_particles:
+    elif detached.any():
         verdict = Verdict.DETACHED_SPALL
     elif cracks.sum() >= settings.min_fragment_particles:
         verdict = Verdict.INCIPIENT_SPALL
@@ -298,7 +309,10 @@ def assess(state, wall: TargetWall, settings: FailureSpec | None = None, *,
         through_mass=float(st.m[through].sum()), through_particles=int(through.sum()),
         through_max_speed=float(v_n[through].max()) if through.any() else 0.0,
         detached_mass=float(st.m[detached].sum()), detached_particles=int(detached.sum()),
-        crack_particles=int(cracks.sum()), main_wall_mass=main_mass,
+        loose_particles=int(loose.sum()),
+        crack_particles=int(cracks.sum()),
+        crack_separation_speed=float((v_n[cracks] - main_vn).max()) if cracks.any() else 0.0,
+        main_wall_mass=main_mass,
         main_wall_normal_velocity=main_vn, main_wall_kinetic_energy=main_ke,
         fragments=fragments, detached=detached_pieces, n_fragments=int(frag_mass.size))
 
@@ -314,7 +328,9 @@ class FailureMonitor:
     - ``perforated`` is final (a hole does not close);
     - otherwise the run stops when nothing is left approaching the wall (no particle of
       another body above its rear face moving towards it faster than
-      ``separation_speed``) and the main wall's kinetic energy has fallen below
+      ``separation_speed``), no fractured particle of the main wall's rear half moves
+      away from it faster than ``separation_speed`` (a cracked layer on its way out may
+      still detach) and the main wall's kinetic energy has fallen below
       ``settle_fraction`` of its peak (the wall has rung down);
     - and, in any case, when no particle is active (the run-time savers stop the run
       then): the reason is recorded, so a run cut short never looks like a full one.
@@ -383,10 +399,12 @@ class FailureMonitor:
             return True
         settled = (self.peak_energy > 0 and
                    a.main_wall_kinetic_energy < self.settings.settle_fraction * self.peak_energy)
-        if settled and not self._approaching(st):
+        separating = a.crack_separation_speed > self.settings.separation_speed
+        if settled and not separating and not self._approaching(st):
             self.stopped_early = True
             self.stop_reason = (f"settled: wall kinetic energy below "
-                                f"{self.settings.settle_fraction:g} of its peak, nothing approaching")
+                                f"{self.settings.settle_fraction:g} of its peak, nothing "
+                                f"approaching, no cracked rear material moving off")
             return True
         return False
 
