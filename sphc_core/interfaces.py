@@ -158,6 +158,18 @@ class StrengthModel(Model):
       triaxiality ``triax = -p / sigma_eq``; damage grows as ``dD = d eps_p / eps_f`` and
       the material is fractured at ``D >= 1``. ``inf`` means no strain-driven failure.
 
+    ``rate_measure`` says which equivalent strain rate ``flow`` and ``failure`` take as
+    ``eps_rate``:
+
+    * ``"total"`` (default): the total rate sqrt(2/3 D':D') of the SPH velocity gradient;
+      the radial return is explicit, Y = flow(eps_p, eps_rate, ...) at the start of the
+      step's plastic increment.
+    * ``"plastic"``: the plastic rate d eps_p / dt (Johnson & Cook 1983 define their rate
+      term on it). The return is implicit: the increment d eps_p of a step dt solves
+      sigma_trial - 3 G d eps_p = flow(eps_p + d eps_p, d eps_p / dt, ...); the step is
+      elastic when sigma_trial <= flow(eps_p, 0, ...). ``flow`` must not decrease with
+      eps_p or eps_rate (it is bracketed, ``sphc_core.solid.plastic_return``).
+
     ``fracture_stress()`` is the tensile stress (Pa) at which the material fractures
     outright (``inf``: never). Fractured material carries compression but no tension and
     no shear. In liquid and vapour (EOS phase >= 1) the solid stage sets G = Y = 0 itself.
@@ -165,6 +177,9 @@ class StrengthModel(Model):
     The array passes ``shear_modulus``, ``flow_stress`` and ``failure_strain`` evaluate
     the same functions on whole arrays (tests, plots, diagnostics).
     """
+
+    #: which strain rate ``flow`` and ``failure`` take: "total" or "plastic" (see above)
+    rate_measure: ClassVar[str] = "total"
 
     #: reference density (kg/m^3), set by the solid stage from the material's EOS when the
     #: model needs one (compression eta = rho/rho0) and its parameters do not give it

@@ -28,13 +28,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import ConfigError
+from .errors import ConfigError, PluginError
 from .jit import njit, prange
 from .specialize import specialize
 from .stages import EvalContext, Stage
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
-kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = None
+# ``return_fn`` is ``plastic_return`` compiled for the model's flow (``return_function``).
+kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = return_fn = None
 
 if TYPE_CHECKING:
     from .simulation import Models, Simulation
@@ -186,6 +187,107 @@ def max_principal(s, p, dim):
         l1, _, _ = sym_eig2(sm[0, 0], sm[1, 1], sm[0, 1])
         return max(l1, sm[2, 2])
     return np.linalg.eigvalsh(sm)[2]
+
+
+#: ``StrengthModel.rate_measure`` values (docs/solid.md, "Strain rate of the flow stress")
+RATE_MEASURES = ("total", "plastic")
+
+#: iteration cap and relative residual of the implicit (plastic-rate) return
+RETURN_MAX_ITER = 50
+RETURN_RTOL = 1e-12
+
+
+def plastic_return(plastic_rate, seq, g, eps_p, eps_rate, dt, T, p, rho, coeffs):
+    """Plastic increment of the von Mises radial return of one stress state; a template
+    on the strength model's ``flow_fn`` (``return_function`` compiles it), called by the
+    return loops of both formulations as ``return_fn``. Y below is ``flow_fn`` at the
+    given T, p, rho.
+
+    ``seq`` is the trial von Mises stress (Pa), ``g`` the shear modulus (Pa, > 0),
+    ``eps_p`` the plastic strain before the step, ``eps_rate`` the total equivalent strain
+    rate (1/s), ``dt`` the step (s). Returns ``(d_eps_p, y, rate)``: the plastic increment (0: elastic), the returned von
+    Mises stress (the deviator is scaled by y / seq) and the strain rate the flow stress
+    took (for the failure strain).
+
+    * total rate (``plastic_rate`` False): explicit, y = Y(eps_p, eps_rate),
+      d_eps_p = (seq - y) / 3G.
+    * plastic rate: y = seq - 3 G d_eps_p with d_eps_p the root of
+      F(d) = seq - 3 G d - Y(eps_p + d, d / dt) (the consistency condition; Johnson &
+      Cook 1983 take the plastic rate). Elastic when seq <= Y(eps_p, 0). F is strictly
+      decreasing (Y does not decrease with strain or rate), F(0) = seq - Y(eps_p, 0)
+      > 0 and F(d_hi) <= 0 at d_hi = (seq - Y(eps_p, 0)) / 3G, so the root is
+      bracketed in [0, d_hi]. Brent's method (inverse quadratic interpolation, secant or
+      bisection, always inside the bracket; robust at the kink of a rate term's
+      max(rate / rate0, 1)) finds it to |F| <= ``RETURN_RTOL`` seq or a bracket
+      ``RETURN_RTOL`` d wide, in at most ``RETURN_MAX_ITER`` flow evaluations after the
+      bracket's two (measured on Johnson-Cook copper states: 9 on average, 30 at most)."""
+    if not plastic_rate:
+        y = flow_fn(eps_p, eps_rate, T, p, rho, coeffs)
+        if seq > y:
+            return (seq - y) / (3.0 * g), y, eps_rate
+        return 0.0, y, eps_rate
+    y0 = flow_fn(eps_p, 0.0, T, p, rho, coeffs)
+    if seq <= y0:
+        return 0.0, y0, 0.0
+    inv_dt = 1.0 / dt if dt > 0.0 else 0.0
+    # Brent's method (Brent 1973, "zeroin") on [a, b] = [0, (seq - y0) / 3G]
+    a = 0.0
+    f_a = seq - y0
+    b = f_a / (3.0 * g)
+    f_b = y0 - flow_fn(eps_p + b, b * inv_dt, T, p, rho, coeffs)
+    if f_b >= 0.0:  # no hardening over the bracket: the root is its end
+        return b, seq - 3.0 * g * b, b * inv_dt
+    tol_f = RETURN_RTOL * seq
+    c = a
+    f_c = f_a
+    step = b - a
+    step_old = step
+    for _ in range(RETURN_MAX_ITER):
+        if (f_b > 0.0) == (f_c > 0.0):
+            c = a
+            f_c = f_a
+            step = b - a
+            step_old = step
+        if abs(f_c) < abs(f_b):  # b is the best estimate, c the other bracket end
+            a, b, c = b, c, b
+            f_a, f_b, f_c = f_b, f_c, f_b
+        tol_x = (2.0e-16 + 0.5 * RETURN_RTOL) * max(abs(b), 1e-300)
+        half = 0.5 * (c - b)
+        if abs(half) <= tol_x or abs(f_b) <= tol_f:
+            break
+        if abs(step_old) >= tol_x and abs(f_a) > abs(f_b):
+            sr = f_b / f_a
+            if a == c:  # secant
+                pn = 2.0 * half * sr
+                qd = 1.0 - sr
+            else:  # inverse quadratic interpolation
+                qa = f_a / f_c
+                rb = f_b / f_c
+                pn = sr * (2.0 * half * qa * (qa - rb) - (b - a) * (rb - 1.0))
+                qd = (qa - 1.0) * (rb - 1.0) * (sr - 1.0)
+            if pn > 0.0:
+                qd = -qd
+            pn = abs(pn)
+            if 2.0 * pn < min(3.0 * half * qd - abs(tol_x * qd), abs(step_old * qd)):
+                step_old = step
+                step = pn / qd
+            else:
+                step = half
+                step_old = step
+        else:
+            step = half
+            step_old = step
+        a = b
+        f_a = f_b
+        b += step if abs(step) > tol_x else math.copysign(tol_x, half)
+        f_b = seq - 3.0 * g * b - flow_fn(eps_p + b, b * inv_dt, T, p, rho, coeffs)
+    d = b
+    return d, seq - 3.0 * g * d, d * inv_dt
+
+
+def return_function(flow):
+    """``plastic_return`` compiled for the njit flow function ``flow`` (cached on disk)."""
+    return specialize(plastic_return, flow_fn=flow)
 
 
 @njit
@@ -419,11 +521,12 @@ def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
 
 
 def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
-                          eps_as, dim, nc, coeffs, stress_force,
+                          eps_as, dim, nc, coeffs, stress_force, plastic_rate, rate_p,
                           g_out, ds_out, rate_out, pm_out, rm_out, s_out):
     """Per particle of one material: shear modulus, Jaumann rate, the stress actually used
-    by the force (predicted S capped at the yield surface; zero when fractured, melted or
-    vapour), P = S B / rho^2 and the artificial stress R."""
+    by the force (predicted S capped at the yield surface, at the total rate or, with
+    ``plastic_rate``, at the last step's plastic rate ``rate_p``; zero when fractured,
+    melted or vapour), P = S B / rho^2 and the artificial stress R."""
     s = np.empty(nc)
     rtmp = np.empty((3, 3))
     sm = np.empty((3, 3))
@@ -444,7 +547,8 @@ def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damag
             for c in range(nc):
                 ds_out[i, c] = 0.0
         else:
-            y = flow_fn(eps_p[i], rate, T[i], p[i], rho[i], coeffs)
+            y = flow_fn(eps_p[i], rate_p[i] if plastic_rate else rate, T[i], p[i], rho[i],
+                        coeffs)
             seq = von_mises(s, dim)
             if seq > y:
                 f = y / seq if seq > 0.0 else 0.0
@@ -561,11 +665,13 @@ def tensor_rates(x, v, m, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc
         mu_max_out[i] = mu_max
 
 
-def _tensor_return(lo, hi, s, eps_p, eps_rate, damage, wp, rho, p, T, phase, dim, nc,
-                   coeffs, frac_stress, code_out):
-    """Radial return to the von Mises surface, plastic strain, plastic work, damage,
-    fracture and the state code, for particles lo..hi of one material."""
+def _tensor_return(lo, hi, dt, plastic_rate, s, eps_p, eps_rate, damage, wp, rho, p, T,
+                   phase, dim, nc, coeffs, frac_stress, rate_p_out, code_out):
+    """Radial return to the von Mises surface (``plastic_return``), plastic strain, its
+    rate d eps_p / dt, plastic work, damage, fracture and the state code, for particles
+    lo..hi of one material and a step dt."""
     for i in range(lo, hi):
+        rate_p_out[i] = 0.0
         if phase[i] >= 1:
             for c in range(nc):
                 s[i, c] = 0.0
@@ -582,18 +688,19 @@ def _tensor_return(lo, hi, s, eps_p, eps_rate, damage, wp, rho, p, T, phase, dim
                 s[i, c] = 0.0
             code_out[i] = 3
             continue
-        y = flow_fn(eps_p[i], eps_rate[i], T[i], p[i], rho[i], coeffs)
         seq = von_mises(s[i], dim)
-        if seq > y:
+        deps, y, rate = return_fn(plastic_rate, seq, g, eps_p[i], eps_rate[i], dt, T[i], p[i],
+                                  rho[i], coeffs)
+        if deps > 0.0:
             f = y / seq if seq > 0.0 else 0.0
             for c in range(nc):
                 s[i, c] *= f
-            deps = (seq - y) / (3.0 * g)
             eps_p[i] += deps
+            rate_p_out[i] = deps / dt if dt > 0.0 else 0.0
             wp[i] += y * deps / rho[i]
             seq_new = y
             if seq_new > 0.0:
-                ef = fail_fn(-p[i] / seq_new, eps_rate[i], T[i], coeffs)
+                ef = fail_fn(-p[i] / seq_new, rate, T[i], coeffs)
                 if ef < math.inf:
                     damage[i] += deps / ef if ef > 0.0 else 1.0
         if frac_stress < math.inf and damage[i] < 1.0:
@@ -632,6 +739,11 @@ class SolidStageBase(Stage):
                     mat.strength.coefficients()
                 except ValueError as exc:
                     raise ConfigError(f"materials.{mat.key}.strength: {exc}") from None
+                measure = getattr(mat.strength, "rate_measure", "total")
+                if measure not in RATE_MEASURES:
+                    raise PluginError(
+                        f"materials.{mat.key}.strength: {type(mat.strength).__name__}."
+                        f"rate_measure is {measure!r}; allowed: {', '.join(RATE_MEASURES)}")
         self._g = None
         self._mu_max = None
         self._no_strength_fns = None
@@ -645,6 +757,12 @@ class SolidStageBase(Stage):
     def material_ranges(self, sim):
         """(slice, strength model or None) per material."""
         return [(sim._material_slice(mi), model) for mi, model in enumerate(self.strength)]
+
+    @staticmethod
+    def plastic_rate(model) -> bool:
+        """True when the model's flow stress takes the plastic strain rate (implicit
+        return, ``plastic_return``); False for the total rate and for no strength."""
+        return model is not None and model.rate_measure == "plastic"
 
     @staticmethod
     def model_kernels(model):
@@ -716,6 +834,8 @@ class TensorSolidStage(SolidStageBase):
             "dSdt": ("Pa/s", "Jaumann rate of S at the current state"),
             "eps_p": ("1", "equivalent plastic strain"),
             "eps_rate": ("1/s", "equivalent strain rate sqrt(2/3 D':D')"),
+            "eps_rate_p": ("1/s", "equivalent plastic strain rate d eps_p / dt of the last "
+                                  "step (0: elastic)"),
             "damage": ("1", "damage D (>= 1: fractured, carries no tension and no shear)"),
             "plastic_work": ("J/kg", "specific plastic work (already part of e)"),
             "state_code": ("1", "0 solid, 1 plastic, 2 fractured, 3 melted, 4 vapour"),
@@ -726,7 +846,7 @@ class TensorSolidStage(SolidStageBase):
         n, nc = st.n, self.nc
         self._alloc(st, "S", (n, nc))
         self._alloc(st, "dSdt", (n, nc))
-        for name in ("eps_p", "eps_rate", "damage", "plastic_work"):
+        for name in ("eps_p", "eps_rate", "eps_rate_p", "damage", "plastic_work"):
             self._alloc(st, name, (n,))
         self._alloc(st, "state_code", (n,), np.int8, 0)
 
@@ -761,7 +881,8 @@ class TensorSolidStage(SolidStageBase):
             specialize(_tensor_particle_pass, shear_fn=shear, flow_fn=flow)(
                 sl.start, sl.stop, s_pred, lg, bm, st.rho, st.p, st.T, st.phase,
                 st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim, nc, coeffs,
-                opts.kernel_correction == "full", g, st.extra["dSdt"], rate, pm, rm, s_used)
+                opts.kernel_correction == "full", self.plastic_rate(model), st.extra["eps_rate_p"],
+                g, st.extra["dSdt"], rate, pm, rm, s_used)
         self._g = g
         self._s_used = s_used
         if getattr(sim, "cylindrical", False):
@@ -846,10 +967,11 @@ class TensorSolidStage(SolidStageBase):
             if model is None:
                 x["S"][sl] = 0.0
                 continue
-            specialize(_tensor_return, shear_fn=shear, flow_fn=flow, fail_fn=fail)(
-                sl.start, sl.stop, x["S"], x["eps_p"], x["eps_rate"], x["damage"],
-                x["plastic_work"], st.rho, st.p, st.T, st.phase, self.dim, self.nc, coeffs,
-                fstress, x["state_code"])
+            specialize(_tensor_return, shear_fn=shear, fail_fn=fail,
+                       return_fn=return_function(flow))(
+                sl.start, sl.stop, float(dt), self.plastic_rate(model), x["S"], x["eps_p"],
+                x["eps_rate"], x["damage"], x["plastic_work"], st.rho, st.p, st.T, st.phase,
+                self.dim, self.nc, coeffs, fstress, x["eps_rate_p"], x["state_code"])
 
 
 def make_solid_stage(deck, models: Models) -> Stage:

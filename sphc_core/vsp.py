@@ -30,7 +30,14 @@ old row: persisting pairs keep their whole history, new pairs start from the mea
 two particles' (stress-point averaged) states with zero rate. Pairs between different
 bodies or materials are contact points: pressure only, no tension (``weld_bodies``).
 The rows live in ``state.extra`` (``vsp_key``, ``vsp_S``, ``vsp_dS``, ``vsp_eps_p``,
-``vsp_damage``), so snapshots hold them and a restart continues bit for bit.
+``vsp_damage``, ``vsp_rate``, ``vsp_rate_p``), so snapshots hold them and a restart
+continues bit for bit.
+
+Strain rate of the flow stress. The return is the tensor formulation's
+(``sphc_core.solid.plastic_return``) per stress point: a model with ``rate_measure =
+"plastic"`` (Johnson-Cook) gets the implicit plastic-rate return, and the predicted stress
+the forces see is capped at the flow stress at the stress point's last plastic rate
+(``vsp_rate_p``) instead of its total rate.
 
 Cylindrical geometry (x = r, y = z; particles are rings). The packed deviator [rr, zz, rz]
 implies the hoop stress S_tt = -(S_rr + S_zz); a stress point's hoop strain rate is the
@@ -60,6 +67,7 @@ from .solid import (
     extend_tensor,
     ghost_images,
     n_components,
+    return_function,
     unpack3,
     von_mises,
 )
@@ -67,7 +75,9 @@ from .specialize import specialize
 from .stages import EvalContext
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
-kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = None
+# ``return_fn`` is the shared radial return ``sphc_core.solid.plastic_return`` compiled
+# for the model's flow function (``return_function``).
+kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = return_fn = None
 
 MAXKEY = np.int64(2**62)
 KEY_MULT = 128
@@ -200,8 +210,9 @@ def extend_packed_matrix(arr, src, sign, dim):
 
 
 @njit_parallel
-def vsp_remap(offsets, keys, n_real, old_key, old_s, old_r, old_ep, old_d, old_rate, contact,
-              kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, slot_of, jslot):
+def vsp_remap(offsets, keys, n_real, old_key, old_s, old_r, old_ep, old_d, old_rate, old_rate_p,
+              contact, kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, new_rate_p, slot_of,
+              jslot):
     """Sort each row's new keys and carry over the whole state of persisting pairs. New
     pairs are marked (eps_p = -1; damage 1 for contact pairs, else -1) for
     ``vsp_init_new``."""
@@ -230,6 +241,7 @@ def vsp_remap(offsets, keys, n_real, old_key, old_s, old_r, old_ep, old_d, old_r
                 new_ep[i, s] = old_ep[i, q]
                 new_d[i, s] = old_d[i, q]
                 new_rate[i, s] = old_rate[i, q]
+                new_rate_p[i, s] = old_rate_p[i, q]
                 q += 1
             else:
                 new_ep[i, s] = -1.0
@@ -428,10 +440,11 @@ def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nb
 
 
 def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg, rate,
-               rho, p, T, phase, dim, coeffs,
-               frac_stress, frac_limit, hoop, s_mean, ep_mean, d_mean, rate_mean, wp,
-               code_out):
-    """Closing kick of the stress points, radial return, plastic strain, damage and
+               rate_p, plastic_rate, rho, p, T, phase, dim, coeffs,
+               frac_stress, frac_limit, hoop, s_mean, ep_mean, d_mean, rate_mean, rate_p_mean,
+               wp, code_out):
+    """Closing kick of the stress points, radial return (``return_fn``, total or plastic
+    strain rate by ``plastic_rate``), plastic strain and its rate ``rate_p``, damage and
     fracture (bond normal stress -p + n.S.n at the fracture stress; with ``hoop``, in
     cylindrical runs, also the hoop stress -p + S_tt, S_tt = -(S_rr + S_zz): the stress
     the tensor formulation's largest principal stress includes), and the particle means
@@ -444,6 +457,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
         acc_ep = 0.0
         acc_d = 0.0
         acc_rate = 0.0
+        acc_rate_p = 0.0
         acc_wp = 0.0
         for sl in range(kmax):
             if key[i, sl] == MAXKEY:
@@ -459,6 +473,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
             wk = kernel_w(r, 0.5 * (h[i] + h[j]), dim)
             deps = 0.0
             yv = 0.0
+            rate_p[i, sl] = 0.0
             if dmg[i, sl] >= 1.0 or ph >= 1:
                 for c in range(nc):
                     s[i, sl, c] = 0.0
@@ -470,16 +485,17 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
                     for c in range(nc):
                         s[i, sl, c] = 0.0
                 else:
-                    yv = flow_fn(ep[i, sl], rate[i, sl], t_p, p_p, rho_p, coeffs)
                     seq = von_mises(s[i, sl], dim)
-                    if seq > yv:
+                    deps, yv, rate_y = return_fn(plastic_rate, seq, g, ep[i, sl], rate[i, sl],
+                                                 dt, t_p, p_p, rho_p, coeffs)
+                    if deps > 0.0:
                         f = yv / seq if seq > 0.0 else 0.0
                         for c in range(nc):
                             s[i, sl, c] *= f
-                        deps = (seq - yv) / (3.0 * g)
                         ep[i, sl] += deps
+                        rate_p[i, sl] = deps / dt if dt > 0.0 else 0.0
                         if yv > 0.0:
-                            ef = fail_fn(-p_p / yv, rate[i, sl], t_p, coeffs)
+                            ef = fail_fn(-p_p / yv, rate_y, t_p, coeffs)
                             if ef < math.inf:
                                 dmg[i, sl] += deps / ef if ef > 0.0 else 1.0
                     if frac_stress < math.inf and r2 > 0.0:
@@ -512,6 +528,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
             acc_ep += wk * ep[i, sl]
             acc_d += wk * (1.0 if dmg[i, sl] >= 1.0 else 0.0)
             acc_rate += wk * rate[i, sl]
+            acc_rate_p += wk * rate_p[i, sl]
             acc_wp += wk * yv * deps / rho_p
         if wsum > 0.0:
             for c in range(nc):
@@ -519,6 +536,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
             ep_mean[i] = acc_ep / wsum
             d_mean[i] = acc_d / wsum
             rate_mean[i] = acc_rate / wsum
+            rate_p_mean[i] = acc_rate_p / wsum
             wp[i] += acc_wp / wsum
         if phase[i] >= 1:
             code_out[i] = 3 if phase[i] == 1 else 4
@@ -572,6 +590,8 @@ class VSPSolidStage(SolidStageBase):
                         f"points, packed {comps}"),
             "eps_p": ("1", "equivalent plastic strain, mean over the particle's stress points"),
             "eps_rate": ("1/s", "equivalent strain rate, mean over the stress points"),
+            "eps_rate_p": ("1/s", "equivalent plastic strain rate d eps_p / dt of the last "
+                                  "step, mean over the stress points"),
             "damage": ("1", "kernel-weighted fraction of the particle's broken stress points"),
             "plastic_work": ("J/kg", "specific plastic work (already part of e)"),
             "state_code": ("1", "0 solid, 1 plastic, 2 fractured, 3 melted, 4 vapour"),
@@ -582,19 +602,20 @@ class VSPSolidStage(SolidStageBase):
             "vsp_eps_p": ("1", "stress-point equivalent plastic strain"),
             "vsp_damage": ("1", "stress-point damage (>= 1: broken)"),
             "vsp_rate": ("1/s", "stress-point equivalent strain rate"),
+            "vsp_rate_p": ("1/s", "stress-point equivalent plastic strain rate of the last step"),
         }
 
     def setup(self, sim):
         st = sim.state
         n, nc = st.n, self.nc
-        for name in ("eps_p", "eps_rate", "damage", "plastic_work"):
+        for name in ("eps_p", "eps_rate", "eps_rate_p", "damage", "plastic_work"):
             self._alloc(st, name, (n,))
         self._alloc(st, "S", (n, nc))
         self._alloc(st, "state_code", (n,), np.int8, 0)
         self._alloc(st, "vsp_key", (n, 0), np.int64, MAXKEY)
         for name in ("vsp_S", "vsp_dS"):
             self._alloc(st, name, (n, 0, nc))
-        for name in ("vsp_eps_p", "vsp_damage", "vsp_rate"):
+        for name in ("vsp_eps_p", "vsp_damage", "vsp_rate", "vsp_rate_p"):
             self._alloc(st, name, (n, 0))
 
     def after_eos(self, sim, ctx: EvalContext):
@@ -630,6 +651,7 @@ class VSPSolidStage(SolidStageBase):
         new_ep = np.zeros((n, kmax))
         new_d = np.zeros((n, kmax))
         new_rate = np.zeros((n, kmax))
+        new_rate_p = np.zeros((n, kmax))
         slot_of = np.full(ntot, -1, dtype=np.int64)
         jslot = np.zeros((n, kmax), dtype=np.int64)
         old_key = x["vsp_key"]
@@ -640,21 +662,27 @@ class VSPSolidStage(SolidStageBase):
             old_ep = np.zeros((n, 1))
             old_d = np.zeros((n, 1))
             old_rate = np.zeros((n, 1))
+            old_rate_p = np.zeros((n, 1))
         else:
             old_s, old_r, old_ep, old_d = x["vsp_S"], x["vsp_dS"], x["vsp_eps_p"], x["vsp_damage"]
             old_rate = x["vsp_rate"]
+            old_rate_p = x.get("vsp_rate_p")
+            if old_rate_p is None or old_rate_p.shape != old_key.shape:  # older snapshot
+                old_rate_p = np.zeros(old_key.shape)
         init_s = extend_packed(x["S"], src, sign, dim)
         init_ep = ctx.ext(x["eps_p"])
         init_d = ctx.ext(x["damage"])
         frac_limit = float(opts.fractured_fraction)
-        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_r, old_ep, old_d, old_rate, contact,
-                  kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, slot_of, jslot)
+        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_r, old_ep, old_d, old_rate, old_rate_p,
+                  contact, kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, new_rate_p,
+                  slot_of, jslot)
         vsp_init_new(n, kmax, nl.offsets, nbrs, jslot, new_key, init_s, init_ep, init_d,
                      frac_limit, new_s, new_ep, new_d)
         self._contact_e = contact
         self._r0 = new_r
         x["vsp_key"], x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"] = new_key, new_s, new_ep, new_d
         x["vsp_rate"] = new_rate
+        x["vsp_rate_p"] = new_rate_p
         # particle velocity gradients, shear moduli, artificial stress
         ext_m = ctx.ext(sim.density_mass() if hasattr(sim, "density_mass") else st.m)
         lg = np.zeros((n, 3, 3))
@@ -673,9 +701,11 @@ class VSPSolidStage(SolidStageBase):
                 coeffs = np.array([0.0, 0.0])
             g[sl] = specialize(_shear_pass, shear_fn=shear)(sl.start, sl.stop, st.rho, st.T, st.p,
                                                             st.phase, coeffs)
+            # the cap takes the rate the flow stress takes: total, or the last plastic rate
+            rate_cap = new_rate_p if self.plastic_rate(model) else new_rate
             specialize(vsp_predict, parallel=True, flow_fn=flow)(
                 sl.start, sl.stop, float(ctx.dt), nbrs, jslot, new_key, new_s, new_r, new_ep,
-                new_d, new_rate, rho_e, p_e, t_e, ph_e, dim, coeffs, s_pred)
+                new_d, rate_cap, rho_e, p_e, t_e, ph_e, dim, coeffs, s_pred)
         self._g = g
         self._s_pred = s_pred
         self._jslot = jslot
@@ -782,15 +812,16 @@ class VSPSolidStage(SolidStageBase):
             shear, flow, fail, coeffs, fstress = self.model_kernels(model)
             if model is None:
                 coeffs = np.array([0.0, 0.0])
-            specialize(vsp_return, parallel=True, kernel_w=w, shear_fn=shear, flow_fn=flow,
-                       fail_fn=fail)(
+            specialize(vsp_return, parallel=True, kernel_w=w, shear_fn=shear, fail_fn=fail,
+                       return_fn=return_function(flow))(
                        sl.start, sl.stop, float(dt), self._xe, h_e, self._nbrs, self._jslot,
                        x["vsp_key"], self._contact_e, x["vsp_S"], self._r0, x["vsp_dS"],
-                       x["vsp_eps_p"], x["vsp_damage"], x["vsp_rate"], rho_e, p_e, t_e, ph_e,
+                       x["vsp_eps_p"], x["vsp_damage"], x["vsp_rate"], x["vsp_rate_p"],
+                       self.plastic_rate(model), rho_e, p_e, t_e, ph_e,
                        self.dim, coeffs, fstress,
                        float(self.opts.fractured_fraction), self._cyl, x["S"], x["eps_p"],
                        x["damage"],
-                       x["eps_rate"], x["plastic_work"], x["state_code"])
+                       x["eps_rate"], x["eps_rate_p"], x["plastic_work"], x["state_code"])
 
 
 def _shear_pass(lo, hi, rho, T, p, phase, coeffs):

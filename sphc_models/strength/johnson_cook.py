@@ -5,12 +5,16 @@ Flow stress (Johnson & Cook 1983, 7th Int. Symp. Ballistics)::
     Y = (A + B eps_p^n) (1 + C ln eps_rate*) (1 - T*^m),
     eps_rate* = max(eps_rate / epsdot0, 1),  T* = (T - Troom) / (Tm - Troom) in [0, 1]
 
-(the rate term is not allowed to soften below the reference rate). Damage (Johnson & Cook
-1985, Eng. Fract. Mech. 21)::
+(the rate term is not allowed to soften below the reference rate). eps_rate is the
+equivalent *plastic* strain rate, as Johnson & Cook define it (``rate_measure =
+"plastic"``): the solid stage's return solves sigma_trial - 3 G d eps_p =
+Y(eps_p + d eps_p, d eps_p / dt, T) per step, so elastic loading has no rate hardening
+(docs/solid.md). Damage (Johnson & Cook 1985, Eng. Fract. Mech. 21)::
 
     eps_f = [D1 + D2 exp(D3 sigma*)] (1 + D4 ln eps_rate*) (1 + D5 T*),  eps_f >= eps_f_min
 
-with triaxiality sigma* = -p / sigma_eq; D = sum d eps_p / eps_f, fractured at D >= 1.
+with triaxiality sigma* = -p / sigma_eq and the same plastic rate in eps_rate*;
+D = sum d eps_p / eps_f, fractured at D >= 1.
 The floor eps_f_min is reference/materials.md finding 6: the 6061-T6 set gives a negative
 failure strain for sigma* > 1.35, so spall would otherwise mean instant failure.
 
@@ -82,6 +86,8 @@ class JohnsonCook(StrengthModel):
 
     name = "johnson_cook"
     description = "Johnson-Cook flow stress with Johnson-Cook damage (failure-strain floor)"
+    #: Johnson & Cook (1983, 1985): the rate terms take the plastic strain rate
+    rate_measure = "plastic"
 
     class Params(StrengthParams):
         G: Pressure = Field(..., gt=0.0, alias="shear_modulus", description="shear modulus")
