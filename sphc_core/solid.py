@@ -205,9 +205,9 @@ def plastic_return(plastic_rate, seq, g, eps_p, eps_rate, dt, T, p, rho, coeffs)
 
     ``seq`` is the trial von Mises stress (Pa), ``g`` the shear modulus (Pa, > 0),
     ``eps_p`` the plastic strain before the step, ``eps_rate`` the total equivalent strain
-    rate (1/s), ``dt`` the step (s). Returns ``(d_eps_p, y, rate)``: the plastic increment (0: elastic), the returned von
-    Mises stress (the deviator is scaled by y / seq) and the strain rate the flow stress
-    took (for the failure strain).
+    rate (1/s), ``dt`` the step (s). Returns ``(d_eps_p, y, rate)``: the plastic increment
+    (0: elastic), the returned von Mises stress (the deviator is scaled by y / seq) and the
+    strain rate the flow stress took (for the failure strain).
 
     * total rate (``plastic_rate`` False): explicit, y = Y(eps_p, eps_rate),
       d_eps_p = (seq - y) / 3G.
@@ -220,7 +220,8 @@ def plastic_return(plastic_rate, seq, g, eps_p, eps_rate, dt, T, p, rho, coeffs)
       bisection, always inside the bracket; robust at the kink of a rate term's
       max(rate / rate0, 1)) finds it to |F| <= ``RETURN_RTOL`` seq or a bracket
       ``RETURN_RTOL`` d wide, in at most ``RETURN_MAX_ITER`` flow evaluations after the
-      bracket's two (measured on Johnson-Cook copper states: 9 on average, 30 at most)."""
+      bracket's two (on 6,000 sampled Johnson-Cook copper states: 9-10 on average, 30 at
+      most)."""
     if not plastic_rate:
         y = flow_fn(eps_p, eps_rate, T, p, rho, coeffs)
         if seq > y:

@@ -5,6 +5,7 @@ stages (docs/solid.md, "Strain rate of the flow stress")."""
 import math
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as hs
 
@@ -57,6 +58,18 @@ def test_johnson_cook_takes_the_plastic_rate():
     assert jc_model().rate_measure == "plastic"
     for name in ("elastic_plastic", "sphc_rate", "steinberg_guinan"):
         assert registry.load("strength", name).rate_measure == "total"
+
+
+def test_unknown_rate_measure_is_a_plugin_error():
+    from sphc_core.errors import PluginError
+    from sphc_core.simulation import build_models
+    from sphc_core.solid import make_solid_stage
+
+    deck = jc_deck()
+    models = build_models(deck)
+    models.materials[0].strength.rate_measure = "elastic"
+    with pytest.raises(PluginError, match="rate_measure is 'elastic'; allowed: total, plastic"):
+        make_solid_stage(deck, models)
 
 
 def uniaxial(seq, n=1):
