@@ -149,7 +149,9 @@ class FailureSpec(_Model):
     check_every: Time | None = Field(None, gt=0, description="simulated time between checks "
                                      "(default t_end / 50)")
     stop_early: bool = True
-    min_fragment_particles: int = Field(2, ge=1, description="particles a detached piece needs to count as spall (per piece; also the fractured rear particles of incipient spall)")
+    min_fragment_particles: int = Field(
+        2, ge=1, description="particles a detached piece needs to count as spall (per piece); "
+        "also the fractured rear particles that make incipient spall")
     separation_speed: Velocity = Field(5.0, ge=0.0, description="a rear fragment counts as "
                                        "detached when it moves away this much faster")
     settle_fraction: float = Field(0.02, gt=0.0, lt=1.0, description="kinetic energy left "
