@@ -74,7 +74,7 @@ def test_model_params_are_si_floats():
     mat = sphc_materials.get("2024-T81")
     p = mat.model_params("eos", "sphc")
     assert p["rho0"] == 2780.0 and p["c0"] == 5328.0 and p["cv"] == 863.0
-    assert p["p_min"] == -450e6  # SPHC: minus the yield strength, inherited
+    assert p["p_min"] == -1.3e9  # minus the spall strength, inherited from the properties
     assert p["gamma_gruen"] + p["gamma1"] == pytest.approx(p["gamma0"], abs=1e-12)
     assert p["ionisation_energies"][0] == pytest.approx(5.985769 * 1.602176634e-19)
     assert all(isinstance(v, float) for k, v in p.items()

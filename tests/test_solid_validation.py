@@ -39,9 +39,14 @@ def test_flyer_plate_spall(formulation):
 
 def test_no_strength_tension_limited_by_pmin():
     """Acceptance 4, strength off: the target's tension never exceeds the EOS cut-off
-    p_min = -Y = -276 MPa (materials.md finding 7)."""
+    p_min of the library (6061-T6: minus the spall strength, -1.2 GPa)."""
+    import sphc_materials
+
+    p_min = sphc_materials.get("6061-T6").model_params("eos", "sphc")["p_min"]
+    assert p_min == -1.2e9
     r = flyer_spall("tensor", False, spacing_um=100.0)
-    assert r.min_pressure >= -276e6 * (1 + 1e-9)
+    assert r.min_pressure >= p_min * (1 + 1e-9)
+    assert r.min_pressure < 0.5 * p_min       # the cut-off is reached: the check can fail
     assert "damage" not in r.sim.state.extra
 
 

@@ -37,7 +37,7 @@ properties:
   elongation:         {value: 0.19, tag: R, source: MatWeb T4 (19-20 %)}
   shear_strength:     {value: 285 MPa, tag: R, source: pyBLOSSUM}
   bar_speed:          {value: 5128 m/s, tag: D, source: sqrt(E/rho) = sqrt(73.1 GPa / 2780 kg/m^3)}
-  p_min:              {value: -324 MPa, tag: D, source: "SPHC tension cut-off = minus the yield strength (sheet finding 7)"}
+  p_min:              {value: -1.3 GPa, tag: D, source: "minus the spall strength: the tension a rear wall sustains at impact strain rates (docs/materials.md, 'Tension'); SPHC used minus the yield strength, -324 MPa (sheet finding 7)"}
   spall_strength:     {value: 1.3 GPa, tag: L, source: "2024-family plate-impact data, approximate 1.2-1.5 GPa (Rosenberg et al. 1983; Kanel)"}
   specific_heat:      {value: 875 J/(kg*K), tag: R, source: btimetals 2024 sheet; MatWeb}
   thermal_conductivity: {value: 120 W/(m*K), tag: R, source: MatWeb T3/T4}
@@ -93,13 +93,13 @@ strength:
   elastic_plastic:
     shear_modulus:    {value: 28 GPa, tag: R, source: pyBLOSSUM}
     yield_stress:     {value: 324 MPa, tag: R, source: ASM / MatWeb T4-T351}
-    fracture_stress:  {value: 469 MPa, tag: R, source: ASM / MatWeb UTS}
+    fracture_stress:  {value: 1.3 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 469 MPa"}
   sphc_rate:
     shear_modulus:    {value: 28 GPa, tag: R, source: pyBLOSSUM}
     yield:            {value: 324 MPa, tag: R, source: ASM / MatWeb T4-T351}
     uts:              {value: 469 MPa, tag: R, source: ASM / MatWeb T4}
     fracture_strain:  {value: 0.19, tag: R, source: MatWeb T4 elongation}
-    fracture_stress:  {value: 469 MPa, tag: R, source: "UTS (SPHC: fracture at a specified stress)"}
+    fracture_stress:  {value: 1.3 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 469 MPa"}
     C:                {value: 0.015, tag: L, source: JC83 2024-T351 strain-rate coefficient}
     epsdot0:          {value: 1 1/s, tag: L, source: JC83 convention}
   johnson_cook:

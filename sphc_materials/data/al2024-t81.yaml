@@ -36,7 +36,7 @@ properties:
   elongation:         {value: 0.06, tag: R, source: ASM Desk Edition (matmatch 4-7 %)}
   shear_strength:     {value: 295 MPa, tag: R, source: pyBLOSSUM (ASM 43 ksi = 296 MPa)}
   bar_speed:          {value: 5103 m/s, tag: D, source: "sqrt(E/rho) = sqrt(72.4 GPa / 2780 kg/m^3), the C of the JSC equations"}
-  p_min:              {value: -450 MPa, tag: D, source: "SPHC tension cut-off = minus the yield strength (sheet finding 7)"}
+  p_min:              {value: -1.3 GPa, tag: D, source: "minus the spall strength: the tension a rear wall sustains at impact strain rates (docs/materials.md, 'Tension'); SPHC used minus the yield strength, -450 MPa (sheet finding 7)"}
   spall_strength:     {value: 1.3 GPa, tag: L, source: "2024-family plate-impact data (Rosenberg et al. 1983; Kanel compilations), approximate 1.2-1.5 GPa"}
   specific_heat:      {value: 875 J/(kg*K), tag: R, source: MatWeb (100 C)}
   thermal_conductivity: {value: 151 W/(m*K), tag: R, source: MatWeb (T6/T8x tempers)}
@@ -92,13 +92,13 @@ strength:
   elastic_plastic:
     shear_modulus:    {value: 28 GPa, tag: R, source: pyBLOSSUM; matmatch}
     yield_stress:     {value: 450 MPa, tag: R, source: MatWeb 0.2 % yield}
-    fracture_stress:  {value: 485 MPa, tag: R, source: MatWeb ultimate tensile strength (SPHC fracture stress)}
+    fracture_stress:  {value: 1.3 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 485 MPa"}
   sphc_rate:
     shear_modulus:    {value: 28 GPa, tag: R, source: pyBLOSSUM}
     yield:            {value: 450 MPa, tag: R, source: MatWeb 0.2 % yield}
     uts:              {value: 485 MPa, tag: R, source: MatWeb ultimate tensile strength}
     fracture_strain:  {value: 0.06, tag: R, source: ASM elongation at break}
-    fracture_stress:  {value: 485 MPa, tag: R, source: "MatWeb UTS (SPHC: fracture at a specified stress)"}
+    fracture_stress:  {value: 1.3 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 485 MPa"}
     C:                {value: 0.015, tag: A, source: "ln-rate coefficient as 2024-T351 Johnson-Cook C (SPHC's companion paper not at hand)"}
     epsdot0:          {value: 1 1/s, tag: A, source: reference strain rate of the ln-rate law}
   johnson_cook:

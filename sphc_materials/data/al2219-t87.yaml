@@ -37,7 +37,7 @@ properties:
   elongation:         {value: 0.10, tag: R, source: MatWeb}
   shear_strength:     {value: 276 MPa, tag: R, source: ASM 40 ksi (pyBLOSSUM 280 MPa)}
   bar_speed:          {value: 5073 m/s, tag: D, source: sqrt(E/rho) = sqrt(73.1 GPa / 2840 kg/m^3)}
-  p_min:              {value: -393 MPa, tag: D, source: "SPHC tension cut-off = minus the yield strength (sheet finding 7)"}
+  p_min:              {value: -1.3 GPa, tag: D, source: "minus the spall strength: the tension a rear wall sustains at impact strain rates (docs/materials.md, 'Tension'); SPHC used minus the yield strength, -393 MPa (sheet finding 7)"}
   spall_strength:     {value: 1.3 GPa, tag: A, source: "no data; assumed as 2024 (1.2-1.4 GPa, sheet s.3)"}
   specific_heat:      {value: 864 J/(kg*K), tag: R, source: 2219 sheet (100 C)}
   thermal_conductivity: {value: 121 W/(m*K), tag: R, source: MatWeb T8x}
@@ -93,13 +93,13 @@ strength:
   elastic_plastic:
     shear_modulus:    {value: 27 GPa, tag: R, source: MatWeb (estimated)}
     yield_stress:     {value: 393 MPa, tag: R, source: MatWeb / ASM 57 ksi}
-    fracture_stress:  {value: 476 MPa, tag: R, source: MatWeb UTS}
+    fracture_stress:  {value: 1.3 GPa, tag: A, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 476 MPa"}
   sphc_rate:
     shear_modulus:    {value: 27 GPa, tag: R, source: MatWeb (estimated)}
     yield:            {value: 393 MPa, tag: R, source: MatWeb / ASM 57 ksi}
     uts:              {value: 476 MPa, tag: R, source: MatWeb}
     fracture_strain:  {value: 0.10, tag: R, source: MatWeb elongation}
-    fracture_stress:  {value: 476 MPa, tag: R, source: "UTS (SPHC: fracture at a specified stress)"}
+    fracture_stress:  {value: 1.3 GPa, tag: A, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 476 MPa"}
     C:                {value: 0.01, tag: A, source: "ln-rate coefficient, as the sheet's JC fallback (s.4.1)"}
     epsdot0:          {value: 1 1/s, tag: A, source: reference strain rate of the ln-rate law}
   johnson_cook:

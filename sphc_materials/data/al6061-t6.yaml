@@ -37,7 +37,7 @@ properties:
   elongation:         {value: 0.12, tag: R, source: "AA, 1.6 mm sheet (0.17 for 1/2-in bar, MatWeb)"}
   shear_strength:     {value: 207 MPa, tag: R, source: MatWeb}
   bar_speed:          {value: 5052 m/s, tag: D, source: sqrt(E/rho) = sqrt(68.9 GPa / 2700 kg/m^3)}
-  p_min:              {value: -276 MPa, tag: D, source: "SPHC tension cut-off = minus the yield strength (sheet finding 7)"}
+  p_min:              {value: -1.2 GPa, tag: D, source: "minus the spall strength: the tension a rear wall sustains at impact strain rates (docs/materials.md, 'Tension'); SPHC used minus the yield strength, -276 MPa (sheet finding 7)"}
   spall_strength:     {value: 1.2 GPa, tag: L, source: "plate-impact compilations, approximate 1.0-1.7 GPa (Kanel)"}
   specific_heat:      {value: 896 J/(kg*K), tag: R, source: MatWeb}
   thermal_conductivity: {value: 167 W/(m*K), tag: R, source: MatWeb}
@@ -93,13 +93,13 @@ strength:
   elastic_plastic:
     shear_modulus:    {value: 26.0 GPa, tag: R, source: MatWeb}
     yield_stress:     {value: 276 MPa, tag: R, source: MatWeb}
-    fracture_stress:  {value: 310 MPa, tag: R, source: MatWeb UTS}
+    fracture_stress:  {value: 1.2 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 310 MPa"}
   sphc_rate:
     shear_modulus:    {value: 26.0 GPa, tag: R, source: MatWeb}
     yield:            {value: 276 MPa, tag: R, source: MatWeb}
     uts:              {value: 310 MPa, tag: R, source: MatWeb}
     fracture_strain:  {value: 0.12, tag: R, source: AA elongation (1.6 mm sheet)}
-    fracture_stress:  {value: 310 MPa, tag: R, source: "UTS (SPHC: fracture at a specified stress)"}
+    fracture_stress:  {value: 1.2 GPa, tag: L, source: "spall strength (the property spall_strength); SPHC fractured at the UTS, 310 MPa"}
     C:                {value: 0.002, tag: L, source: Lesuer01 6061-T6 Johnson-Cook C}
     epsdot0:          {value: 1 1/s, tag: L, source: Johnson-Cook convention}
   johnson_cook:
