@@ -220,7 +220,8 @@ def flyer_spall(formulation: str = "tensor", strength: bool = True, spacing_um: 
     """6061-T6 flyer on a 6061-T6 target (library material: Mie-Grueneisen sphc EOS,
     SPHC-style strength). With strength the EOS tension floor is moved out of the way
     (-3 GPa) and fracture happens at ``spall_stress`` (materials.md: 6061-T6 spall
-    strength ~1.2 GPa [L]); without strength the EOS's p_min = -Y applies."""
+    strength ~1.2 GPa [L]); without strength the library EOS's p_min applies (6061-T6: minus the
+    spall strength, -1.2 GPa)."""
     if strength:
         mat = ("{library: 6061-T6, eos: {name: sphc, p_min: \"-3 GPa\"}, strength: {name: "
                f"sphc_rate, fracture_stress: \"{spall_stress}\"}}}}")

@@ -76,7 +76,7 @@ class Material:
         """Parameters (SI floats; lists, flags and choices as written) of ``model``.
 
         kind is "eos" or "strength". The EOS blocks inherit the material's density as
-        ``rho0``; the ``sphc`` EOS inherits ``p_min`` = minus the yield strength.
+        ``rho0``; the ``sphc`` EOS inherits ``p_min`` (the property, else minus the yield strength).
         """
         if kind not in KINDS:
             raise MaterialError(f"kind must be 'eos' or 'strength' (got {kind!r})")

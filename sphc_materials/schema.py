@@ -107,7 +107,7 @@ PROPERTIES: dict[str, tuple[str, dict, str]] = {
     "elongation": ("dimensionless", {"ge": 0.0, "le": 1.0}, "elongation at break (fraction)"),
     "shear_strength": ("pressure", {"gt": 0.0}, "ultimate shear strength"),
     "bar_speed": ("velocity", {"gt": 0.0}, "C = sqrt(E/rho), the C of the JSC equations"),
-    "p_min": ("pressure", {"le": 0.0}, "SPHC tension cut-off (minus the yield strength)"),
+    "p_min": ("pressure", {"le": 0.0}, "solid tension cut-off (alloys: -spall strength; SPHC: -yield)"),
     "spall_strength": ("pressure", {"gt": 0.0}, "dynamic tensile (spall) strength"),
     "specific_heat": ("specific_heat", {"gt": 0.0}, "specific heat c_p near room temperature"),
     "thermal_conductivity": ("thermal_conductivity", {"gt": 0.0}, "thermal conductivity"),
