@@ -114,6 +114,61 @@ def test_semi_discrete_conservation_with_hoop_terms(formulation):
     assert abs(power.sum() + edot.sum()) <= 1e-11 * np.abs(power).sum()
 
 
+@pytest.mark.parametrize("formulation", FORMULATIONS)
+def test_stress_power_of_a_uniform_expansion_includes_the_hoop_work(formulation):
+    """A ring block (r 10-16 mm, z 0-6 mm) compressed axially by 0.1 % (p ~ 0.14 GPa) with
+    the uniform deviator S_rr = S_zz = 100 MPa (S_tt = -200 MPa) in the linear velocity
+    field v_r = a r, v_z = b z (D_rr = D_tt = a = 100 /s, D_zz = b = -150 /s): away from
+    the free surfaces de/dt must be the exact stress power sigma:D / rho =
+    [-p (2a + b) + (S_rr + S_tt) a + S_zz b] / rho, hoop work S_tt v_r / (rho r)
+    included (without it de/dt is 0.37 of the exact value; the conservation test above
+    cannot see a hoop term missing from both the force and e, which conserves energy:
+    checked by mutation), rho a_r the divergence of the stress with its hoop term
+    (sigma_rr - sigma_tt) / r, and (tensor) dS/dt = 2G (D - tr D / 3) with D_tt = v_r / r.
+    Measured: de/dt 1.0005 (tensor) and 1.0001-1.0011 (VSP) of the exact value, rho a_r
+    1.0012 and 0.992-1.014 (the lattice sums of the kernel gradient); dS/dt exact to
+    round-off."""
+    deck = deck_from(f"""\
+        geometry: cylindrical
+        viscosity: {{name: monaghan, alpha: 0.0, beta: 0.0}}
+        solid: {{formulation: {formulation}, artificial_stress: 0.0}}
+        materials:
+          cu: {{eos: {{name: linear, rho0: "8960 kg/m^3", bulk_modulus: "139 GPa"}},
+                strength: {{name: elastic_plastic, G: "46 GPa", Y0: "100 GPa"}}}}
+        bodies:
+          - {{name: block, material: cu, shape: {{kind: box, lower: ["10 mm", "0 mm"],
+              upper: ["16 mm", "6 mm"]}}, spacing: "0.5 mm"}}
+        run: {{t_end: "1 s", max_steps: 10}}
+        output: {{snapshots: false}}
+        """)
+    sim = Simulation.from_deck(deck)
+    st = sim.state
+    g, a, b = 46e9, 100.0, -150.0
+    s_rr, s_zz = 1e8, 1e8
+    s_tt = -(s_rr + s_zz)
+    st.x[:, 1] = 3e-3 + (st.x[:, 1] - 3e-3) * (1.0 - 1e-3)
+    st.v[:, 0] = a * st.x[:, 0]
+    st.v[:, 1] = b * st.x[:, 1]
+    st.extra["S"][:] = [s_rr, s_zz, 0.0]
+    if "vsp_key" in st.extra:  # every stress point starts again from the particle means
+        st.extra["vsp_key"] = np.zeros((st.n, 0), dtype=np.int64)
+    sim.refresh()
+    r, z = st.x[:, 0], st.x[:, 1]
+    inner = (r > 11.3e-3) & (r < 14.7e-3) & (z > 1.3e-3) & (z < 4.7e-3)
+    assert inner.sum() == 36
+    p, rho = st.p[inner], st.rho[inner]
+    assert p.min() > 1e8, "the block must be under pressure"
+    exact = (-p * (2.0 * a + b) + (s_rr + s_tt) * a + s_zz * b) / rho
+    assert st.dedt[inner] == pytest.approx(exact, rel=0.01)
+    sig_rr, sig_tt = s_rr - p, s_tt - p
+    assert rho * st.a[inner, 0] == pytest.approx((sig_rr - sig_tt) / r[inner], rel=0.02)
+    if formulation == "tensor":
+        third = (2.0 * a + b) / 3.0
+        ds = st.extra["dSdt"][inner]
+        assert ds[:, 0] == pytest.approx(2.0 * g * (a - third), rel=1e-9)
+        assert ds[:, 1] == pytest.approx(2.0 * g * (b - third), rel=1e-9)
+
+
 def impact_run(formulation, dt):
     """A 3 mm radius, 6 mm long rod at 400 m/s along the axis onto a 3 mm plate, 3 us."""
     bodies = ('  - {name: rod, material: al, shape: {kind: box, lower: ["0 mm", "0.25 mm"], '
