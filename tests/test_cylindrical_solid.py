@@ -169,6 +169,53 @@ def test_stress_power_of_a_uniform_expansion_includes_the_hoop_work(formulation)
         assert ds[:, 1] == pytest.approx(2.0 * g * (b - third), rel=1e-9)
 
 
+@pytest.mark.parametrize("strength", ["elastic", "none"])
+@pytest.mark.parametrize("geometry", [
+    "2d",
+    pytest.param("cylindrical", marks=pytest.mark.xfail(strict=True, reason=(
+        "open defect (docs/solid.md 4.3, session 6): a resting solid of revolution is "
+        "unstable to small perturbations without viscosity"))),
+])
+def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength):
+    """A copper rod (r 3.81 mm, 12.2 mm long, 0.762 mm spacing: the Taylor bar's 5 across
+    R0, 80 particles), linear EOS, elastic or no strength, free surfaces, no viscosity and
+    a fixed h (``variable_h: false``; with h tied to the density every step the planar
+    rod is unstable as well), given 1 cm/s random velocities: over 20 us the kinetic
+    energy must not grow above 10 times its start (energy is conserved; a growing mode
+    feeds on e, which the linear EOS does not feel). Plane strain (the half rod against a
+    mirror at x = 0): at most 0.99 of the start. Cylindrical, the same lattice as rings:
+    2.8e5 (elastic) and 52 (no strength) times the start. The Taylor bar's rod at rest on
+    its anvil (Johnson-Cook copper, Balsara switch, which is nearly off at such small
+    rates) grows 4e4 times in 30 us, with or without variable h (docs/solid.md 4.3).
+    Strict xfail: passes once the defect is fixed."""
+    mat = '{eos: {name: linear, rho0: "8960 kg/m^3", bulk_modulus: "139 GPa"}'
+    if strength == "elastic":
+        mat += ', strength: {name: elastic_plastic, G: "46 GPa", Y0: "100 GPa"}'
+    walls = '[{kind: wall, axis: x, lower: "0 mm"}]' if geometry == "2d" else "[]"
+    deck = deck_from(f"""\
+        geometry: {geometry}
+        viscosity: {{name: monaghan, alpha: 0.0, beta: 0.0}}
+        sph: {{variable_h: false}}
+        materials:
+          cu: {mat}}}
+        bodies:
+          - {{name: rod, material: cu, shape: {{kind: box, lower: ["0 mm", "0 mm"],
+              upper: ["3.81 mm", "12.192 mm"]}}, spacing: "0.762 mm"}}
+        boundaries: {walls}
+        run: {{t_end: "20 us"}}
+        output: {{snapshots: false}}
+        """)
+    sim = Simulation.from_deck(deck)
+    st = sim.state
+    st.v[:] = np.random.default_rng(3).normal(0.0, 0.01, st.v.shape)
+    ke0 = st.kinetic_energy()
+    ke_max = ke0
+    while not sim.done():
+        sim.step()
+        ke_max = max(ke_max, st.kinetic_energy())
+    assert ke_max <= 10.0 * ke0
+
+
 def impact_run(formulation, dt):
     """A 3 mm radius, 6 mm long rod at 400 m/s along the axis onto a 3 mm plate, 3 us."""
     bodies = ('  - {name: rod, material: al, shape: {kind: box, lower: ["0 mm", "0.25 mm"], '
