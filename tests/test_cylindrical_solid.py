@@ -173,7 +173,7 @@ def test_stress_power_of_a_uniform_expansion_includes_the_hoop_work(formulation)
 @pytest.mark.parametrize("geometry", [
     "2d",
     pytest.param("cylindrical", marks=pytest.mark.xfail(strict=True, reason=(
-        "open defect (docs/solid.md 4.3, session 6): a resting solid of revolution is "
+        "open defect (docs/solid.md 4.3, session 5): a resting solid of revolution is "
         "unstable to small perturbations without viscosity"))),
 ])
 def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength):
