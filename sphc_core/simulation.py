@@ -25,7 +25,7 @@ from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import find_neighbours
-from .sph import density_loop, hydro_loop, smoothing_length_from_density
+from .sph import density_loop, hydro_loop, pressure_loop, smoothing_length_from_density
 from .stages import EvalContext, Stage
 from .state import ParticleState
 from .units import fields_to_si
@@ -358,27 +358,57 @@ class Simulation:
         visc = self.models.viscosity
         mu_max = np.zeros(st.n)
         if self.cylindrical:
-            # planar loop on ring quantities: areal density eta = 2 pi r rho and pressure
-            # 2 pi r p, plus the hoop force p/(rho r) and its work (García-Senz et al. 2009);
-            # every pair term stays antisymmetric in m_i m_j: axial momentum and total energy
-            # are conserved exactly in the semi-discrete equations.
-            ring = 2.0 * np.pi * st.x[:, 0]
-            rho_eff, p_eff = ring * st.rho, ring * st.p
+            self._ring_rates(nl, xe, ve, src, v_pred, mu_max)
         else:
-            rho_eff, p_eff = st.rho, st.p
-        hydro_loop(self.models.kernel, visc)(
-            xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(rho_eff, src),
-            self._ext(p_eff, src), self._ext(st.cs, src), nl.offsets, nl.indices, st.n,
-            visc.coefficients(), st.dim, st.a, st.dedt, mu_max)
-        if self.cylindrical:
-            hoop = st.p / (st.rho * st.x[:, 0])
-            st.a[:, 0] += hoop
-            st.dedt -= hoop * v_pred[: st.n, 0]
+            hydro_loop(self.models.kernel, visc)(
+                xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho, src),
+                self._ext(st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices, st.n,
+                visc.coefficients(), st.dim, st.a, st.dedt, mu_max)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0
             st.dedt[inactive] = 0.0
         self._mu_max = mu_max
+
+    def _ring_rates(self, nl, xe, ve, src, v_pred, mu_max):
+        """Cylindrical pressure force and work as the exact partner of the ring summation
+        density rho_k = c_k sum_j mu_j W_kj (mu = m / 2 pi r, c the quiet-start factor):
+        minus the gradient of sum_i m_i e_i(rho_i) (docs/physics.md, "Open defect").
+
+        - pair term -sum_j mu_j (Q_k + Q_j) grad_k W_kj / r_k with Q = r c p / rho^2
+          (the planar loop on masses mu, density rho and "pressure" r c p, divided by r);
+        - hoop force (1 / 2 pi r_k^2) sum_i m_i c_i p_i / rho_i^2 W_ik, self term included;
+        - work: the pair term's, and -(c_k p_k / rho_k^2) sum_j (mu_j / r_j) v_jr W_kj.
+        The viscosity keeps the eta-form pair term (antisymmetric in m_i m_j on its own)."""
+        st = self.state
+        visc = self.models.viscosity
+        kern = self.models.kernel
+        r = st.x[:, 0]
+        mu = self.density_mass()
+        c = st.rho_corr
+        q = r * c * st.p
+        a_p = np.zeros_like(st.a)
+        de_p = np.zeros(st.n)
+        pressure_loop(kern)(
+            xe, ve, self._ext(mu, src), self._ext(st.h, src), self._ext(st.rho, src),
+            self._ext(q, src), self._ext(st.cs, src), nl.offsets, nl.indices, st.n,
+            visc.coefficients(), st.dim, a_p, de_p, np.zeros(st.n))
+        ring = 2.0 * np.pi * r
+        hydro_loop(kern, visc)(
+            xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(ring * st.rho, src),
+            self._ext(np.zeros(st.n), src), self._ext(st.cs, src), nl.offsets, nl.indices,
+            st.n, visc.coefficients(), st.dim, st.a, st.dedt, mu_max)
+        ones, none = np.ones(st.n), np.zeros(st.n)
+        kernel_sum = density_loop(kern)
+        s_hoop = np.zeros(st.n)
+        kernel_sum(xe, self._ext(st.m * c * st.p / st.rho**2, src), self._ext(st.h, src),
+                   self._ext(ones, src), none, nl.offsets, nl.indices, st.n, st.dim, s_hoop)
+        s_work = np.zeros(st.n)
+        kernel_sum(xe, self._ext(mu * v_pred[: st.n, 0] / r, src), self._ext(st.h, src),
+                   self._ext(ones, src), none, nl.offsets, nl.indices, st.n, st.dim, s_work)
+        st.a += a_p / r[:, None]
+        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r)
+        st.dedt += de_p / r - c * st.p / st.rho**2 * s_work
 
     def _stable_dt(self, prev: float) -> float:
         st, opts = self.state, self.deck.sph

@@ -107,6 +107,18 @@ def hydro_loop(kernel, viscosity):
 
 
 @njit
+def no_viscosity(vr, r2, h, rho_bar, c_bar, coeffs):
+    """Pi_ij = 0: the pressure-only pair loop (cylindrical runs add the viscosity apart)."""
+    return 0.0, 0.0
+
+
+def pressure_loop(kernel):
+    """``hydro_rates`` compiled for this kernel without viscosity."""
+    return specialize(hydro_rates, parallel=True, kernel_dwdr=kernel.functions()[1],
+                      visc_pi=no_viscosity)
+
+
+@njit
 def smoothing_length_from_density(m, rho, h_factor, dim, n_real, h_out):
     """h_i = h_factor (m_i / rho_i)^(1/dim): about 16 neighbours in 2-D, 60 in 3-D at 1.2."""
     inv = 1.0 / dim

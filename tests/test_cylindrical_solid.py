@@ -169,12 +169,13 @@ def test_stress_power_of_a_uniform_expansion_includes_the_hoop_work(formulation)
         assert ds[:, 1] == pytest.approx(2.0 * g * (b - third), rel=1e-9)
 
 
-@pytest.mark.parametrize("strength", ["elastic", "none"])
-@pytest.mark.parametrize("geometry", [
-    "2d",
-    pytest.param("cylindrical", marks=pytest.mark.xfail(strict=True, reason=(
-        "open defect (docs/solid.md 4.3, session 5): a resting solid of revolution is "
-        "unstable to small perturbations without viscosity"))),
+@pytest.mark.parametrize(("geometry", "strength"), [
+    ("2d", "elastic"),
+    ("2d", "none"),
+    ("cylindrical", "none"),
+    pytest.param("cylindrical", "elastic", marks=pytest.mark.xfail(strict=True, reason=(
+        "open defect (docs/solid.md 4.3, session 5): a resting solid of revolution with "
+        "strength is unstable to small perturbations without viscosity"))),
 ])
 def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength):
     """A copper rod (r 3.81 mm, 12.2 mm long, 0.762 mm spacing: the Taylor bar's 5 across
@@ -184,10 +185,12 @@ def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength)
     energy must not grow above 10 times its start (energy is conserved; a growing mode
     feeds on e, which the linear EOS does not feel). Plane strain (the half rod against a
     mirror at x = 0): at most 0.99 of the start. Cylindrical, the same lattice as rings:
-    2.8e5 (elastic) and 52 (no strength) times the start. The Taylor bar's rod at rest on
-    its anvil (Johnson-Cook copper, Balsara switch, which is nearly off at such small
-    rates) grows 4e4 times in 30 us, with or without variable h (docs/solid.md 4.3).
-    Strict xfail: passes once the defect is fixed."""
+    2.8e5 (elastic) and 52 (no strength) times the start with the eta-form pressure force;
+    with its variational partner of the ring density (session 5, docs/physics.md) 1.0
+    without strength, and still unstable with it (the solid stage keeps the eta-form).
+    The Taylor bar's rod at rest on its anvil (Johnson-Cook copper, Balsara switch,
+    which is nearly off at such small rates) grows 4e4 times in 30 us, with or without
+    variable h (docs/solid.md 4.3). Strict xfail: passes once the defect is fixed."""
     mat = '{eos: {name: linear, rho0: "8960 kg/m^3", bulk_modulus: "139 GPa"}'
     if strength == "elastic":
         mat += ', strength: {name: elastic_plastic, G: "46 GPa", Y0: "100 GPa"}'
