@@ -283,14 +283,16 @@ def test_monitor_does_not_stop_while_a_cracked_rear_layer_moves_off():
     st.v[layer, 1] = -0.05                        # cracked layer drifting off slowly: settled
     st.t = 2e-7
     assert mon(FakeSim()) is True
-    mon = FailureMonitor(target(2), FailureSpec(check_every=1e-7), t_end=1e-5)
+    # the same with a 0.1 m/s separation speed: the layer drifts off at 0.15 m/s
+    mon = FailureMonitor(target(2), FailureSpec(check_every=1e-7, separation_speed=0.1),
+                         t_end=1e-5)
+    st.v[:] = 0.0
     st.v[wall, 1] = -1.0
     st.t = 1e-7
     assert mon(FakeSim()) is False
     st.v[:] = 0.0
     st.v[layer, 1] = -0.15                        # little energy, but 0.15 m/s > 0.1 m/s
     st.t = 2e-7
-    mon.settings = FailureSpec(check_every=1e-7, separation_speed=0.1)
     assert mon(FakeSim()) is False
     assert mon.latest.verdict == Verdict.INCIPIENT_SPALL
     assert mon.latest.crack_separation_speed > 0.1
