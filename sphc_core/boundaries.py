@@ -15,11 +15,13 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 
 @dataclass(frozen=True)
 class Ghosts:
-    """Ghost particles: their real source, position, velocity (n_ghost rows)."""
+    """Ghost particles: their real source, position, velocity (n_ghost rows) and the sign
+    each vector component takes in the image (-1 across a mirror wall normal to it)."""
 
     source: np.ndarray  # int64 (G,)
     x: np.ndarray  # (G, dim)
     v: np.ndarray  # (G, dim)
+    flip: np.ndarray  # (G, dim), +-1
 
     @property
     def n(self) -> int:
@@ -33,7 +35,7 @@ def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghost
     directions are filled."""
     dim = x.shape[1]
     src = np.arange(x.shape[0], dtype=np.int64)
-    all_src, all_x, all_v = [src], [x], [v]
+    all_src, all_x, all_v, all_f = [src], [x], [v], [np.ones_like(x)]
     for b in boundaries:
         ax = _AXES[b.axis]
         if ax >= dim:
@@ -41,7 +43,8 @@ def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghost
         cx = np.concatenate(all_x)
         cv = np.concatenate(all_v)
         cs = np.concatenate(all_src)
-        new_s, new_x, new_v = [], [], []
+        cf = np.concatenate(all_f)
+        new_s, new_x, new_v, new_f = [], [], [], []
         if b.kind == "periodic":
             length = b.upper - b.lower
             for sel, shift in ((cx[:, ax] < b.lower + reach, length),
@@ -51,6 +54,7 @@ def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghost
                 new_s.append(cs[sel])
                 new_x.append(gx)
                 new_v.append(cv[sel])
+                new_f.append(cf[sel])
         else:
             for wall in (b.lower, b.upper):
                 if wall is None:
@@ -60,15 +64,20 @@ def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghost
                 gx[:, ax] = 2.0 * wall - gx[:, ax]
                 gvel = cv[sel].copy()
                 gvel[:, ax] = -gvel[:, ax]
+                gf = cf[sel].copy()
+                gf[:, ax] = -gf[:, ax]
                 new_s.append(cs[sel])
                 new_x.append(gx)
                 new_v.append(gvel)
+                new_f.append(gf)
         all_src += new_s
         all_x += new_x
         all_v += new_v
+        all_f += new_f
     n = x.shape[0]
     s = np.concatenate(all_src)[n:]
-    return Ghosts(source=s, x=np.concatenate(all_x)[n:], v=np.concatenate(all_v)[n:])
+    return Ghosts(source=s, x=np.concatenate(all_x)[n:], v=np.concatenate(all_v)[n:],
+                  flip=np.concatenate(all_f)[n:])
 
 
 def apply_periodic_wrap(boundaries, x: np.ndarray) -> None:

@@ -25,7 +25,7 @@ from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import find_neighbours
-from .sph import density_loop, hydro_loop, pressure_loop, smoothing_length_from_density
+from .sph import density_loop, hydro_loop, ring_loop, ring_weights, smoothing_length_from_density
 from .stages import EvalContext, Stage
 from .state import ParticleState
 from .units import fields_to_si
@@ -301,13 +301,25 @@ class Simulation:
         return cached
 
     def density_mass(self) -> np.ndarray:
-        """The mass that enters the density sum: m, or m / (2 pi r) for rings (cylindrical),
-        which makes the summation exact for uniform density up to the axis (mirror ghosts)
-        and carries the hoop compression v_r/r (Petschek & Libersky 1993)."""
+        """The mass per unit volume of the kernel: m, or m / (2 pi r) for rings
+        (cylindrical; the ring's mass per unit length of its circumference)."""
         st = self.state
         if self.cylindrical:
             return st.m / (2.0 * np.pi * st.x[:, 0])
         return st.m
+
+    def pair_masses(self, src):
+        """(ma, mb, rinv, beta) extended to the ghosts, for ``sph.ring_pair_weights``: the
+        ring weights (cylindrical) or the masses twice with rinv = beta = 1 (planar, 3-D)."""
+        st = self.state
+        if not self.cylindrical:
+            ones = np.ones(st.n)
+            m = self._ext(st.m, src)
+            return m, m, ones, self._ext(ones, src)
+        r = st.x[:, 0]
+        beta, _ = ring_weights(r, st.h)
+        return (self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.m / (2.0 * np.pi), src),
+                1.0 / r, self._ext(beta, src))
 
     def _neighbours(self, x, v, h):
         st = self.state
@@ -316,6 +328,7 @@ class Simulation:
             src = np.concatenate([np.arange(st.n), g.source])
             xe = np.concatenate([x, g.x])
             ve = np.concatenate([v, g.v])
+            self._ghost_flip = g.flip
         else:
             src, xe, ve = None, x, v
         he = h if src is None else h[src]
@@ -328,14 +341,39 @@ class Simulation:
     def _ext(self, arr, src):
         return arr if src is None else arr[src]
 
+    def ext_vector(self, arr: np.ndarray, src) -> np.ndarray:
+        """A per-particle vector (n, dim) extended to the ghosts of the last neighbour search
+        as velocities are (components mirrored across walls)."""
+        if src is None:
+            return arr
+        out = arr[src]
+        out[arr.shape[0]:] *= self._ghost_flip
+        return out
+
     def _density(self, nl, xe, src):
         st = self.state
         resid = st.extra.get("rho_resid")
         if resid is None:
             resid = np.zeros(st.n)
-        density_loop(self.models.kernel)(
-            xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
-            self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
+        if not self.cylindrical:
+            density_loop(self.models.kernel)(
+                xe, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho_corr, src),
+                resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
+            return
+        # rings: rho = c [beta sum_j (m_j / 2 pi r_j) W + (1 - beta) sum_j m_j W / 2 pi r]
+        # (sph.ring_weights); both sums are kept for the hoop force (add_ring_hoop)
+        r = st.x[:, 0]
+        loop = density_loop(self.models.kernel)
+        ones, none = self._ext(np.ones(st.n), src), np.zeros(st.n)
+        s_mu, s_m = np.zeros(st.n), np.zeros(st.n)
+        loop(xe, self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.h, src), ones, none,
+             nl.offsets, nl.indices, st.n, st.dim, s_mu)
+        loop(xe, self._ext(st.m, src), self._ext(st.h, src), ones, none, nl.offsets,
+             nl.indices, st.n, st.dim, s_m)
+        s_m /= 2.0 * np.pi * r
+        beta, _ = ring_weights(r, st.h)
+        st.rho[:] = st.rho_corr * (beta * s_mu + (1.0 - beta) * s_m) + resid
+        self._ring_sums = (s_mu, s_m)
 
     def _eos(self, rho, e):
         st = self.state
@@ -371,44 +409,64 @@ class Simulation:
         self._mu_max = mu_max
 
     def _ring_rates(self, nl, xe, ve, src, v_pred, mu_max):
-        """Cylindrical pressure force and work as the exact partner of the ring summation
-        density rho_k = c_k sum_j mu_j W_kj (mu = m / 2 pi r, c the quiet-start factor):
-        minus the gradient of sum_i m_i e_i(rho_i) (docs/physics.md, "Open defect").
-
-        - pair term -sum_j mu_j (Q_k + Q_j) grad_k W_kj / r_k with Q = r c p / rho^2
-          (the planar loop on masses mu, density rho and "pressure" r c p, divided by r);
-        - hoop force (1 / 2 pi r_k^2) sum_i m_i c_i p_i / rho_i^2 W_ik, self term included;
-        - work: the pair term's, and -(c_k p_k / rho_k^2) sum_j (mu_j / r_j) v_jr W_kj.
-        The viscosity keeps the eta-form pair term (antisymmetric in m_i m_j on its own)."""
+        """Cylindrical pressure force and work as the exact partner of the ring density
+        (``_density``, ``sph.ring_weights``): minus the gradient of sum_i m_i e_i(rho_i),
+        pair part in ``sph.ring_hydro_rates``, hoop part in ``add_ring_hoop``; the viscosity
+        with the mean of the pair's two weights (docs/physics.md, "Cylindrical forces")."""
         st = self.state
         visc = self.models.viscosity
-        kern = self.models.kernel
+        ma, mb, rinv, beta = self.pair_masses(src)
+        ring_loop(self.models.kernel, visc)(
+            xe, ve, ma, mb, rinv, beta, self._ext(st.h, src), self._ext(st.rho, src),
+            self._ext(st.rho_corr * st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices,
+            st.n, visc.coefficients(), st.a, st.dedt, mu_max)
+        v = v_pred[: st.n]
+        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), self.ring_hoop_rate(nl, xe, src, v),
+                           v)
+
+    def ring_hoop_rate(self, nl, xe, src, v) -> np.ndarray:
+        """The kernel-smoothed hoop strain rate of the rings, 1/s:
+        (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r (exact for v_r = a r);
+        the beta part of the ring density changes with it (``add_ring_hoop``)."""
+        st = self.state
         r = st.x[:, 0]
-        mu = self.density_mass()
+        out = np.zeros(st.n)
+        density_loop(self.models.kernel)(
+            xe, self._ext(self.density_mass() * v[:, 0] / r, src), self._ext(st.h, src),
+            self._ext(np.ones(st.n), src), np.zeros(st.n), nl.offsets, nl.indices, st.n,
+            st.dim, out)
+        return st.rho_corr * out / st.rho
+
+    def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate, v):
+        """The hoop force of sigma_tt = -p + S_tt on the rings, added to ``state.a`` with its
+        work in ``state.dedt`` (pressure p and hoop deviator S_tt in Pa; ``hoop_rate`` from
+        ``ring_hoop_rate`` and v at the same velocities). With A = c p / rho^2:
+
+        - pressure, the hoop part of minus the gradient of sum m e(rho):
+          a_r += A [(1 - beta) S_m / (2 pi r^2) - beta' (S_mu - S_m / (2 pi r))]
+          (S_mu, S_m the density's two sums) and the kernel sum of its beta part,
+          (1 / 2 pi r_k^2) sum_i m_i c_i beta_i p_i / rho_i^2 W_ik;
+        - deviator, the partner of the strain rate (1 - beta) v_r / r + beta hoop_rate the
+          solid stages give it: a_r -= (1 - beta) S_tt / (rho r) and the same kernel sum
+          of beta_i S_tt,i.
+        The work: -(local terms) v_r and -(beta (p - S_tt) / rho) hoop_rate, so the pair
+        cancels exactly in the total energy."""
+        st = self.state
+        r = st.x[:, 0]
         c = st.rho_corr
-        q = r * c * st.p
-        a_p = np.zeros_like(st.a)
-        de_p = np.zeros(st.n)
-        pressure_loop(kern)(
-            xe, ve, self._ext(mu, src), self._ext(st.h, src), self._ext(st.rho, src),
-            self._ext(q, src), self._ext(st.cs, src), nl.offsets, nl.indices, st.n,
-            visc.coefficients(), st.dim, a_p, de_p, np.zeros(st.n))
-        ring = 2.0 * np.pi * r
-        hydro_loop(kern, visc)(
-            xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(ring * st.rho, src),
-            self._ext(np.zeros(st.n), src), self._ext(st.cs, src), nl.offsets, nl.indices,
-            st.n, visc.coefficients(), st.dim, st.a, st.dedt, mu_max)
-        ones, none = np.ones(st.n), np.zeros(st.n)
-        kernel_sum = density_loop(kern)
+        beta, dbeta = ring_weights(r, st.h)
+        s_mu, s_m = self._ring_sums
+        q = beta * (p - s_tt)
         s_hoop = np.zeros(st.n)
-        kernel_sum(xe, self._ext(st.m * c * st.p / st.rho**2, src), self._ext(st.h, src),
-                   self._ext(ones, src), none, nl.offsets, nl.indices, st.n, st.dim, s_hoop)
-        s_work = np.zeros(st.n)
-        kernel_sum(xe, self._ext(mu * v_pred[: st.n, 0] / r, src), self._ext(st.h, src),
-                   self._ext(ones, src), none, nl.offsets, nl.indices, st.n, st.dim, s_work)
-        st.a += a_p / r[:, None]
-        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r)
-        st.dedt += de_p / r - c * st.p / st.rho**2 * s_work
+        density_loop(self.models.kernel)(
+            xe, self._ext(st.m * c * q / st.rho**2, src), self._ext(st.h, src),
+            self._ext(np.ones(st.n), src), np.zeros(st.n), nl.offsets, nl.indices, st.n,
+            st.dim, s_hoop)
+        a_p = c * p / st.rho**2
+        local = (a_p * ((1.0 - beta) * s_m / r - dbeta * (s_mu - s_m))
+                 - (1.0 - beta) * s_tt / (st.rho * r))
+        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r) + local
+        st.dedt -= q / st.rho * hoop_rate + local * v[:, 0]
 
     def _stable_dt(self, prev: float) -> float:
         st, opts = self.state, self.deck.sph
@@ -478,7 +536,8 @@ class Simulation:
         x_pred = {name: x_half[name] + half * st.extra[rate] for name, rate in integrated}
         nl, xe, ve, src = self._neighbours(st.x, v_pred, st.h)
         self._density(nl, xe, src)
-        self._evaluate_after_density(EvalContext(nl, xe, ve, src, e_pred, x_pred, dt))
+        self._evaluate_after_density(EvalContext(nl, xe, ve, src, e_pred, x_pred, dt,
+                                                 self.ext_vector(v_half, src)))
         st.v = v_half + half * st.a
         st.e = e_half + half * st.dedt
         for name, rate in integrated:

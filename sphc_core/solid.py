@@ -31,6 +31,7 @@ import numpy as np
 from .errors import ConfigError, PluginError
 from .jit import njit, prange
 from .specialize import specialize
+from .sph import ring_pair_weights, ring_weights
 from .stages import EvalContext, Stage
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -336,14 +337,17 @@ def artificial_stress_tensor(s, p, rho, eps, dim, out):
 # ---------------------------------------------------------------------------------------
 
 
-def corrected_velocity_gradient(x, v, m, rho, h, offsets, nbrs, n_real, dim, correct,
-                                lg_out, b_out):
+def corrected_velocity_gradient(x, v, ma, mb, rinv, beta, rho, h, offsets, nbrs, n_real, dim,
+                                correct, lg_out, b_out):
     """Template (``kernel_dwdr`` bound by ``specialize``), scalar accumulators in 2-D.
 
-    L_i = [sum_j (m_j/rho_i) (v_j - v_i) (x) grad_i W_ij] . B_i with the correction
-    B_i = [sum_j (m_j/rho_i) (x_j - x_i) (x) grad_i W_ij]^-1 (exact for linear velocity
+    L_i = [sum_j (w_ij/rho_i) (v_j - v_i) (x) grad_i W_ij] . B_i with the correction
+    B_i = [sum_j (w_ij/rho_i) (x_j - x_i) (x) grad_i W_ij]^-1 (exact for linear velocity
     fields; Randles & Libersky 1996, Bonet & Lok 1999). B_i = I when ``correct`` is False
-    or the matrix is ill-conditioned (fewer than dim independent neighbour directions)."""
+    or the matrix is ill-conditioned (fewer than dim independent neighbour directions).
+    w_ij = m_j, or in cylindrical runs the ring density's weight of j in i
+    (``sph.ring_pair_weights`` from ``ma, mb, rinv, beta``), which makes the stress force
+    of ``tensor_rates`` the exact partner of this L."""
     for i in prange(n_real):
         if dim != 2:
             gm = np.zeros((3, 3))
@@ -357,7 +361,8 @@ def corrected_velocity_gradient(x, v, m, rho, h, offsets, nbrs, n_real, dim, cor
                 if r2 == 0.0:
                     continue
                 r = math.sqrt(r2)
-                w = m[j] / rho[i] * kernel_dwdr(r, 0.5 * (h[i] + h[j]), dim) / r
+                wm = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)[0]
+                w = wm / rho[i] * kernel_dwdr(r, 0.5 * (h[i] + h[j]), dim) / r
                 for a in range(dim):
                     for b in range(dim):
                         gb = w * (x[i, b] - x[j, b])
@@ -400,7 +405,8 @@ def corrected_velocity_gradient(x, v, m, rho, h, offsets, nbrs, n_real, dim, cor
             if r2 == 0.0:
                 continue
             r = math.sqrt(r2)
-            w = m[j] * kernel_dwdr(r, 0.5 * (hi + h[j]), 2) / r
+            wm = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)[0]
+            w = wm * kernel_dwdr(r, 0.5 * (hi + h[j]), 2) / r
             gx = w * dx
             gy = w * dy
             g00 -= dx * gx
@@ -521,11 +527,12 @@ def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
 # ---------------------------------------------------------------------------------------
 
 
-def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
+def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
                           eps_as, dim, nc, coeffs, stress_force, plastic_rate, rate_p,
-                          g_out, ds_out, rate_out, pm_out, rm_out, s_out):
-    """Per particle of one material: shear modulus, Jaumann rate, the stress actually used
-    by the force (predicted S capped at the yield surface, at the total rate or, with
+                          g_out, ds_out, rate_out, pm_out, rm_out, s_trial, s_out):
+    """Per particle of one material: shear modulus, Jaumann rate at S_n, the trial stress
+    S_n + dt dS/dt (drifted with the half-step velocity gradient ``lg``), the stress the
+    force uses (the trial capped at the yield surface, at the total rate or, with
     ``plastic_rate``, at the last step's plastic rate ``rate_p``; zero when fractured,
     melted or vapour), P = S B / rho^2 and the artificial stress R."""
     s = np.empty(nc)
@@ -538,7 +545,7 @@ def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damag
         g = 0.0 if fluid else shear_fn(rho[i], T[i], p[i], coeffs)
         g_out[i] = g
         for c in range(nc):
-            s[c] = s_pred[i, c]
+            s[c] = s_old[i, c]
         if fluid or broken or g <= 0.0:
             for c in range(nc):
                 s[c] = 0.0
@@ -547,7 +554,11 @@ def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damag
         if fluid or broken or g <= 0.0:
             for c in range(nc):
                 ds_out[i, c] = 0.0
+                s_trial[i, c] = s_old[i, c]
         else:
+            for c in range(nc):
+                s[c] += dt * ds_out[i, c]
+                s_trial[i, c] = s[c]
             y = flow_fn(eps_p[i], rate_p[i] if plastic_rate else rate, T[i], p[i], rho[i],
                         coeffs)
             seq = von_mises(s, dim)
@@ -574,8 +585,8 @@ def _tensor_particle_pass(lo, hi, s_pred, lg, bm, rho, p, T, phase, eps_p, damag
                 rm_out[i, a, b] = rtmp[a, b]
 
 
-def tensor_rates(x, v, m, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs, dim,
-                 use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
+def tensor_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real,
+                 visc_coeffs, dim, use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
     ``kernel_dwdr``, ``visc_pi`` bound by ``specialize``):
@@ -588,7 +599,11 @@ def tensor_rates(x, v, m, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc
     Pi_ij carries the viscosity's per-particle factor as (vf_i + vf_j) / 2 (1 without a
     switch). Every pair term is antisymmetric (momentum to round-off) and the stress and
     artificial stress work are split equally between i and j (total energy exact,
-    semi-discrete).
+    semi-discrete). Cylindrical runs: m_j is w (the i terms) and w' (the j terms) of
+    ``sph.ring_pair_weights``, (w + w')/2 on Pi; the stress force is then the partner of
+    ``corrected_velocity_gradient``'s L and the pressure term that of the ring density
+    (up to the quiet-start factor, as in planar runs; the hoop part:
+    ``Simulation.add_ring_hoop``).
     f = W(r / h, 1) / W(q0, 1): kernels scale as W(r, h) = W(r / h, 1) / h^d."""
     inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
     quartic = as_exp == 4.0
@@ -633,30 +648,40 @@ def tensor_rates(x, v, m, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc
                     fn *= fn
                 else:
                     fn = fn ** as_exp
-            iso = (pr_i + p[j] / (rho[j] * rho[j]) + pi_ij) * dw_r
+            wi, wj = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
+            pi_w = 0.5 * (wi + wj) * pi_ij
+            iso = (wi * pr_i + wj * p[j] / (rho[j] * rho[j]) + pi_w) * dw_r
             g0 = dw_r * d0
             g1 = dw_r * d1
             g2 = dw_r * d2
-            # t_a = (P_i + P_j + f (R_i + R_j))_ab grad_b
-            t0 = ((pm[i, 0, 0] + pm[j, 0, 0] + fn * (rm[i, 0, 0] + rm[j, 0, 0])) * g0)
+            # t_a = (w (P_i + f R_i) + w' (P_j + f R_j))_ab grad_b
+            t0 = ((wi * (pm[i, 0, 0] + fn * rm[i, 0, 0]) + wj * (pm[j, 0, 0] + fn * rm[j, 0, 0]))
+                  * g0)
             t1 = 0.0
             t2 = 0.0
             if dim > 1:
-                t0 += (pm[i, 0, 1] + pm[j, 0, 1] + fn * (rm[i, 0, 1] + rm[j, 0, 1])) * g1
-                t1 = ((pm[i, 1, 0] + pm[j, 1, 0] + fn * (rm[i, 1, 0] + rm[j, 1, 0])) * g0
-                      + (pm[i, 1, 1] + pm[j, 1, 1] + fn * (rm[i, 1, 1] + rm[j, 1, 1])) * g1)
+                t0 += (wi * (pm[i, 0, 1] + fn * rm[i, 0, 1])
+                       + wj * (pm[j, 0, 1] + fn * rm[j, 0, 1])) * g1
+                t1 = ((wi * (pm[i, 1, 0] + fn * rm[i, 1, 0])
+                       + wj * (pm[j, 1, 0] + fn * rm[j, 1, 0])) * g0
+                      + (wi * (pm[i, 1, 1] + fn * rm[i, 1, 1])
+                         + wj * (pm[j, 1, 1] + fn * rm[j, 1, 1])) * g1)
             if dim > 2:
-                t0 += (pm[i, 0, 2] + pm[j, 0, 2] + fn * (rm[i, 0, 2] + rm[j, 0, 2])) * g2
-                t1 += (pm[i, 1, 2] + pm[j, 1, 2] + fn * (rm[i, 1, 2] + rm[j, 1, 2])) * g2
-                t2 = ((pm[i, 2, 0] + pm[j, 2, 0] + fn * (rm[i, 2, 0] + rm[j, 2, 0])) * g0
-                      + (pm[i, 2, 1] + pm[j, 2, 1] + fn * (rm[i, 2, 1] + rm[j, 2, 1])) * g1
-                      + (pm[i, 2, 2] + pm[j, 2, 2] + fn * (rm[i, 2, 2] + rm[j, 2, 2])) * g2)
+                t0 += (wi * (pm[i, 0, 2] + fn * rm[i, 0, 2])
+                       + wj * (pm[j, 0, 2] + fn * rm[j, 0, 2])) * g2
+                t1 += (wi * (pm[i, 1, 2] + fn * rm[i, 1, 2])
+                       + wj * (pm[j, 1, 2] + fn * rm[j, 1, 2])) * g2
+                t2 = ((wi * (pm[i, 2, 0] + fn * rm[i, 2, 0])
+                       + wj * (pm[j, 2, 0] + fn * rm[j, 2, 0])) * g0
+                      + (wi * (pm[i, 2, 1] + fn * rm[i, 2, 1])
+                         + wj * (pm[j, 2, 1] + fn * rm[j, 2, 1])) * g1
+                      + (wi * (pm[i, 2, 2] + fn * rm[i, 2, 2])
+                         + wj * (pm[j, 2, 2] + fn * rm[j, 2, 2])) * g2)
             vtg = w0 * t0 + w1 * t1 + w2 * t2
-            mj = m[j]
-            a0 += mj * (t0 - iso * d0)
-            a1 += mj * (t1 - iso * d1)
-            a2 += mj * (t2 - iso * d2)
-            de += mj * ((pr_i + 0.5 * pi_ij) * dw_r * vr - 0.5 * vtg)
+            a0 += t0 - iso * d0
+            a1 += t1 - iso * d1
+            a2 += t2 - iso * d2
+            de += (wi * pr_i + 0.5 * pi_w) * dw_r * vr - 0.5 * vtg
         a_out[i, 0] = a0
         if dim > 1:
             a_out[i, 1] = a1
@@ -793,13 +818,17 @@ class SolidStageBase(Stage):
         return np.sqrt(st.cs ** 2 + 4.0 * g / (3.0 * st.rho))
 
     def _out_of_plane_rate(self, sim, ctx) -> np.ndarray:
-        """Strain rate normal to the plane of a 2-D run: 0 (plane strain); v_r / r is the
-        hook for axisymmetric runs."""
+        """Strain rate normal to the plane of a 2-D run: 0 (plane strain), or the hoop
+        strain rate of an axisymmetric run, (1 - beta) v_r / r + beta (the kernel-smoothed
+        v_r / r, ``Simulation.ring_hoop_rate``), beta of ``sph.ring_weights``; its partner
+        force is in ``Simulation.add_ring_hoop``."""
         st = sim.state
-        if getattr(sim, "cylindrical", False):
-            ve = ctx.ve
-            return ve[: st.n, 0] / st.x[:, 0]
-        return np.zeros(st.n)
+        if not getattr(sim, "cylindrical", False):
+            return np.zeros(st.n)
+        v = ctx.v_drift[: st.n]
+        beta, _ = ring_weights(st.x[:, 0], st.h)
+        smooth = sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v)
+        return (1.0 - beta) * v[:, 0] / st.x[:, 0] + beta * smooth
 
     def elastic_energy(self, sim) -> float:
         """sum m S:S / (4 G rho): the elastic shear energy (a part of sum m e), J."""
@@ -824,15 +853,14 @@ class SolidStageBase(Stage):
 class TensorSolidStage(SolidStageBase):
     """Stress-tensor SPH (Libersky & Petschek 1991; Gray, Monaghan & Swift 2001)."""
 
-    integrated = {"S": "dSdt"}
-
     def __init__(self, deck, models):
         super().__init__(deck, models)
         comps = COMPONENT_NAMES[self.dim]
         self.extra_meta = {
             "S": ("Pa", f"deviatoric stress, packed components {comps} (trace-free 3-D "
                         "deviator: missing normal components follow from tr S = 0)"),
-            "dSdt": ("Pa/s", "Jaumann rate of S at the current state"),
+            "dSdt": ("Pa/s", "Jaumann rate of S of the last step (half-step velocity "
+                             "gradient)"),
             "eps_p": ("1", "equivalent plastic strain"),
             "eps_rate": ("1/s", "equivalent strain rate sqrt(2/3 D':D')"),
             "eps_rate_p": ("1/s", "equivalent plastic strain rate d eps_p / dt of the last "
@@ -856,16 +884,16 @@ class TensorSolidStage(SolidStageBase):
         n, dim, nc = st.n, self.dim, self.nc
         opts = self.opts
         _, dw = sim.models.kernel.functions()
-        ext_m = ctx.ext(sim.density_mass() if hasattr(sim, "density_mass") else st.m)
         ext_rho, ext_h = ctx.ext(st.rho), ctx.ext(st.h)
         damage = st.extra["damage"]
         self._no_tension_if_fractured(st)
         lg = np.zeros((n, 3, 3))
         bm = np.zeros((n, 3, 3))
+        # the stress drifts with the half-step velocity at the new positions, as x does
+        # (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the configuration
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw)(
-            ctx.xe, ctx.ve, ext_m, ext_rho, ext_h, ctx.nl.offsets, ctx.nl.indices, n, dim,
-            opts.kernel_correction != "none", lg, bm)
-        s_pred = ctx.extra.get("S", st.extra["S"])
+            ctx.xe, ctx.v_drift, *sim.pair_masses(ctx.src), ext_rho, ext_h, ctx.nl.offsets,
+            ctx.nl.indices, n, dim, opts.kernel_correction != "none", lg, bm)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._visc_factor = ctx.ext(self._viscosity_factor(sim, lg, d_out))
         g = np.zeros(n)
@@ -873,6 +901,7 @@ class TensorSolidStage(SolidStageBase):
         rm = np.zeros((n, 3, 3))
         rate = st.extra["eps_rate"]
         s_used = np.zeros((n, nc))
+        s_trial = np.zeros((n, nc))
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
                 continue
@@ -880,18 +909,19 @@ class TensorSolidStage(SolidStageBase):
             if model is None:
                 coeffs = np.array([0.0, 0.0])
             specialize(_tensor_particle_pass, shear_fn=shear, flow_fn=flow)(
-                sl.start, sl.stop, s_pred, lg, bm, st.rho, st.p, st.T, st.phase,
-                st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim, nc, coeffs,
-                opts.kernel_correction == "full", self.plastic_rate(model), st.extra["eps_rate_p"],
-                g, st.extra["dSdt"], rate, pm, rm, s_used)
+                sl.start, sl.stop, float(ctx.dt), st.extra["S"], lg, bm, st.rho, st.p, st.T,
+                st.phase, st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim,
+                nc, coeffs, opts.kernel_correction == "full", self.plastic_rate(model),
+                st.extra["eps_rate_p"], g, st.extra["dSdt"], rate, pm, rm, s_trial, s_used)
         self._g = g
         self._s_used = s_used
-        if getattr(sim, "cylindrical", False):
-            # ring quantities for the planar pair loop (as the core's hydro loop does):
-            # S_eff = 2 pi r S, rho_eff = 2 pi r rho, so P and R scale with 1 / (2 pi r)
-            ring = 2.0 * np.pi * st.x[:, 0]
-            pm /= ring[:, None, None]
-            rm /= ring[:, None, None]
+        # the drift S_n+1 = S_n + dt dS/dt, committed here (end_step returns it to the yield
+        # surface); held particles keep theirs
+        inactive = ~st.active
+        if inactive.any():
+            s_trial[inactive] = st.extra["S"][inactive]
+            st.extra["dSdt"][inactive] = 0.0
+        st.extra["S"][:] = s_trial
         sign, _ = ghost_images(sim, ctx.xe, ctx.src)
         self._pm = extend_tensor(pm, ctx.src, sign)
         self._rm = extend_tensor(rm, ctx.src, sign)
@@ -919,25 +949,22 @@ class TensorSolidStage(SolidStageBase):
         visc = sim.models.viscosity
         mu_max = np.zeros(st.n)
         cyl = getattr(sim, "cylindrical", False)
-        if cyl:
-            ring = 2.0 * np.pi * st.x[:, 0]
-            rho_eff, p_eff = ring * st.rho, ring * st.p
-        else:
-            rho_eff, p_eff = st.rho, st.p
         loop = specialize(tensor_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
                           visc_pi=visc.pair_function())
-        loop(ctx.xe, ctx.ve, ctx.ext(st.m), ctx.ext(st.h), ctx.ext(rho_eff), ctx.ext(p_eff),
-             ctx.ext(st.cs), self._visc_factor, self._pm, self._rm, ctx.nl.offsets, ctx.nl.indices, st.n,
-             visc.coefficients(), self.dim, self._use_as,
+        # cylindrical: with the ring weights the pair terms are the partners of the ring
+        # density and of L (docs/physics.md, "Cylindrical forces"); the pressure without the
+        # quiet-start factor c, as in planar runs: the stress force has none, and at a free
+        # surface the two must cancel (with c p a thin ring rings 1.6% slower)
+        loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
+             ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
+             ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self.dim, self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
              st.a, st.dedt, mu_max)
         if cyl:
-            # hoop terms: rho a_r gains -sigma_tt / r = (p - S_tt) / r, S_tt = -(S_rr + S_zz);
-            # e gains sigma_tt v_r / (rho r): the pair cancels exactly in the total energy
-            s_tt = -(self._s_used[:, 0] + self._s_used[:, 1])
-            hoop = (st.p - s_tt) / (st.rho * st.x[:, 0])
-            st.a[:, 0] += hoop
-            st.dedt -= hoop * ctx.ve[: st.n, 0]
+            v = ctx.ve[: st.n]
+            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p,
+                              -(self._s_used[:, 0] + self._s_used[:, 1]),
+                              sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v), v)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0

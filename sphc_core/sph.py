@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from .jit import njit, prange
 from .specialize import specialize
 
@@ -95,6 +97,81 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, dim,
         mu_max_out[i] = mu_max
 
 
+@njit
+def ring_pair_weights(ma, mb, rinv_i, beta_i, beta_j, j):
+    """(m_j phi_ij, m_j phi_ji): the weights of pair (i, j) in the ring density
+    rho_i = c_i sum_j m_j phi_ij W_ij, phi_ij = beta_i / (2 pi r_j) + (1 - beta_i) / (2 pi r_i)
+    (``ring_weights``), from ``ma`` = m / (2 pi r), ``mb`` = m / (2 pi) and ``rinv`` = 1 / r.
+    The first is the weight of j in i's own density (and velocity gradient), the second that
+    of i in j's, m_j phi_ji. Since m_i w(i, j) = m_j w'(j, i), a pair term
+    m_i (w X_i + w' X_j) is symmetric in i and j and conserves momentum. Planar runs pass
+    ma = mb = m, rinv = 1: both weights are m_j."""
+    wa = ma[j]
+    wb = mb[j] * rinv_i
+    return beta_i * wa + (1.0 - beta_i) * wb, beta_j * wb + (1.0 - beta_j) * wa
+
+
+def ring_hydro_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, offsets, nbrs, n_real,
+                     visc_coeffs, a_out, dedt_out, mu_max_out):
+    """The pair part of the cylindrical momentum and energy equations (2-D, x = (r, z)):
+    ``hydro_rates`` with the ring weights (w, w') = ``ring_pair_weights`` in place of m_j,
+
+    dv_i/dt = -sum_j (w P_i/rho_i^2 + w' P_j/rho_j^2 + (w + w')/2 Pi_ij) grad_i W_ij
+    de_i/dt =  sum_j (w P_i/rho_i^2 + (w + w')/4 Pi_ij) v_ij . grad_i W_ij,
+
+    P = c p (the quiet-start factor c), so the pressure term is minus the gradient of
+    sum m e(rho) through the kernels; the hoop part is added by the caller
+    (``Simulation.add_ring_hoop``)."""
+    for i in prange(n_real):
+        pr_i = p[i] / (rho[i] * rho[i])
+        ax = 0.0
+        ay = 0.0
+        de = 0.0
+        mu_max = 0.0
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbrs[k]
+            dx, dy, dz, r2 = pair_separation(x, i, j, 2)
+            if r2 == 0.0:
+                continue
+            vr = (v[i, 0] - v[j, 0]) * dx + (v[i, 1] - v[j, 1]) * dy
+            r = math.sqrt(r2)
+            hij = 0.5 * (h[i] + h[j])
+            dw_r = kernel_dwdr(r, hij, 2) / r
+            pi_ij, mu = visc_pi(vr, r2, hij, 0.5 * (rho[i] + rho[j]), 0.5 * (cs[i] + cs[j]),
+                                visc_coeffs)
+            if mu > mu_max:
+                mu_max = mu
+            w_own, w_other = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
+            w_visc = 0.5 * (w_own + w_other) * pi_ij
+            f = (w_own * pr_i + w_other * p[j] / (rho[j] * rho[j]) + w_visc) * dw_r
+            ax -= f * dx
+            ay -= f * dy
+            de += (w_own * pr_i + 0.5 * w_visc) * dw_r * vr
+        a_out[i, 0] = ax
+        a_out[i, 1] = ay
+        dedt_out[i] = de
+        mu_max_out[i] = mu_max
+
+
+def ring_weights(r, h):
+    """(beta, d beta / dr) of the ring density (``ring_pair_weights``): 1 within one
+    smoothing length of the axis, where the density sums the rings' own mass per unit
+    length m / (2 pi r) (exact for a uniform density up to the axis, Petschek & Libersky
+    1993), 0 beyond two, where it is the area density over the particle's own 2 pi r
+    (its hoop strain is its own v_r / r, and a free surface parallel to the axis feels the
+    whole hoop stress), linear between."""
+    u = 2.0 - r / h
+    beta = np.clip(u, 0.0, 1.0)
+    dbeta = np.where((u > 0.0) & (u < 1.0), -1.0 / h, 0.0)
+    return beta, dbeta
+
+
+def ring_loop(kernel, viscosity):
+    """``ring_hydro_rates`` compiled for this kernel and viscosity plugin."""
+    return specialize(ring_hydro_rates, parallel=True, kernel_dwdr=kernel.functions()[1],
+                      visc_pi=viscosity.pair_function())
+
+
 def density_loop(kernel):
     """``summation_density`` compiled for this kernel plugin."""
     return specialize(summation_density, parallel=True, kernel_w=kernel.functions()[0])
@@ -104,18 +181,6 @@ def hydro_loop(kernel, viscosity):
     """``hydro_rates`` compiled for this kernel and viscosity plugin."""
     return specialize(hydro_rates, parallel=True, kernel_dwdr=kernel.functions()[1],
                       visc_pi=viscosity.pair_function())
-
-
-@njit
-def no_viscosity(vr, r2, h, rho_bar, c_bar, coeffs):
-    """Pi_ij = 0: the pressure-only pair loop (cylindrical runs add the viscosity apart)."""
-    return 0.0, 0.0
-
-
-def pressure_loop(kernel):
-    """``hydro_rates`` compiled for this kernel without viscosity."""
-    return specialize(hydro_rates, parallel=True, kernel_dwdr=kernel.functions()[1],
-                      visc_pi=no_viscosity)
 
 
 @njit

@@ -3,7 +3,10 @@
 A stage owns per-particle arrays in ``state.extra`` (written to snapshots, restored on
 restart). Arrays named in ``integrated`` (state name -> rate name) are advanced by the
 leapfrog exactly like the specific energy: kick with the stored rate, evaluate at the
-predicted value, kick with the new rate. The hooks, in the order they are called:
+predicted value, kick with the new rate (right for a field driven by the forces, like e).
+A field that follows the configuration, like the elastic stress, is the stage's own: it
+drifts with ``EvalContext.v_half`` in ``after_eos`` (see there). The hooks, in the order
+they are called:
 
 1. ``after_eos(sim, ctx)``: after density and EOS, before the force loop (strain rates,
    stress rates, tension cut-offs; may change ``state.p``).
@@ -39,6 +42,17 @@ class EvalContext:
     e: np.ndarray
     extra: dict[str, np.ndarray] = field(default_factory=dict)
     dt: float = 0.0
+    #: the step's half-step velocity v_n+1/2 (extended to the ghosts; None outside a step,
+    #: dt = 0): a field that is a function of the configuration, like the elastic stress,
+    #: drifts with it as x does, F_n+1 = F_n + dt F'(x_n+1, v_n+1/2), and stays in step with
+    #: x (integrated with ``ve``, the predicted velocity, it drifts off and a resting solid
+    #: is unstable; docs/solid.md)
+    v_half: np.ndarray | None = None
+
+    @property
+    def v_drift(self) -> np.ndarray:
+        """The velocity configuration-like fields drift with: ``v_half``, or ``ve``."""
+        return self.ve if self.v_half is None else self.v_half
 
     def ext(self, arr: np.ndarray) -> np.ndarray:
         return arr if self.src is None else arr[self.src]

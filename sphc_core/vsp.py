@@ -72,6 +72,7 @@ from .solid import (
     von_mises,
 )
 from .specialize import specialize
+from .sph import ring_pair_weights
 from .stages import EvalContext
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -283,8 +284,9 @@ def _pair_mean_state(i, j, rho, p, T, phase):
 
 def vsp_predict(lo, hi, dt, nbrs, jslot, key, s0, r0, ep, dmg, rate_prev, rho, p, T, phase,
                 dim, coeffs, s_pred):
-    """S_pred = S + dt dS/dt, capped at the flow stress (no history change) and zero for
-    broken or fluid stress points: the stress the forces see."""
+    """S_pred = S + dt dS/dt (this step's rates ``r0``), capped at the flow stress (no
+    history change) and zero for broken or fluid stress points: the stress the forces
+    see."""
     nc = s0.shape[2]
     kmax = s0.shape[1]
     for i in prange(lo, hi):
@@ -307,11 +309,61 @@ def vsp_predict(lo, hi, dt, nbrs, jslot, key, s0, r0, ep, dmg, rate_prev, rho, p
                     s_pred[i, s, c] *= f
 
 
-def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nbrs, slot_of,
-              s_pred, dmg, n_real, visc_coeffs, dim, use_as,
-              as_exp, q0, shear_corr, bond_stretch, a_out, dedt_out, mu_max_out, r_out,
-              rate_out):
-    """Momentum and energy with central stress-point forces, and the stress-point rates.
+@njit_parallel
+def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_real, dim,
+                     bond_stretch, r_out, rate_out):
+    """The stress points' Jaumann rates dS/dt at the stress S_n (``s_cur``) and their
+    equivalent strain rates, from the pair mean of the particles' velocity gradients ``lg``
+    (with ``bond_stretch``, its normal component replaced by the bond's own stretch rate)
+    and the pair mean of the out-of-plane rates ``dout``. Zero for a broken point."""
+    for i in prange(n_real):
+        lbar = np.zeros((3, 3))
+        sm = np.empty((3, 3))
+        w = np.empty((3, 3))
+        nv = np.zeros(3)
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbrs[k]
+            s = slot_of[k]
+            r2 = 0.0
+            vr = 0.0
+            for d in range(dim):
+                dx = x[i, d] - x[j, d]
+                r2 += dx * dx
+                vr += (v[i, d] - v[j, d]) * dx
+            g = 0.5 * (gsh[i] + gsh[j])
+            if r2 == 0.0 or dmg[i, s] >= 1.0 or g <= 0.0:
+                for c in range(r_out.shape[2]):
+                    r_out[i, s, c] = 0.0
+                rate_out[i, s] = 0.0
+                continue
+            r = math.sqrt(r2)
+            for d in range(dim):
+                nv[d] = (x[i, d] - x[j, d]) / r
+            for a in range(dim):
+                for b in range(dim):
+                    lbar[a, b] = 0.5 * (lg[i, a, b] + lg[j, a, b])
+            if bond_stretch:
+                nln = 0.0
+                for a in range(dim):
+                    for b in range(dim):
+                        nln += nv[a] * nv[b] * lbar[a, b]
+                extra = vr / r2 - nln
+                for a in range(dim):
+                    for b in range(dim):
+                        lbar[a, b] += extra * nv[a] * nv[b]
+            # hoop strain rate of the stress point: the pair mean of the particles' v_r / r
+            # (not (v_r,i + v_r,j) / (r_i + r_j), the midpoint interpolation, which is 0/0
+            # for a particle and its own mirror image across the axis and ill-conditioned
+            # for every pair straddling it; the mean is exact for v_r = a r, bounded near
+            # the axis, and the same value from both ends of the pair)
+            rate_out[i, s] = deviator_rate(lbar, s_cur[i, s], g, 0.5 * (dout[i] + dout[j]),
+                                           dim, r_out[i, s], sm, w)
+
+
+def vsp_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_of,
+              s_pred, dmg, n_real, visc_coeffs, dim, use_as, as_exp, q0, shear_corr,
+              a_out, dedt_out, mu_max_out):
+    """Momentum and energy with central stress-point forces.
 
     Pair force along r_ij = x_i - x_j with sigma_n = n.C_ij(S_ij).n, C_ij the mean of the
     particles' correction maps ``kinv`` when ``shear_corr`` (identity otherwise), and the
@@ -324,20 +376,15 @@ def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nb
 
     A broken stress point carries no shear and its pair no tension (p -> max(p, 0)).
 
-    ``ring`` weights the stress point's stress at each end of the pair: 1 in planar and 3-D
-    runs; 2 pi r in cylindrical runs, where ``rho`` and ``p`` are the ring quantities
-    2 pi r rho and 2 pi r p, so sigma_n (2 pi r_i / rho_i^2 + 2 pi r_j / rho_j^2) is the
-    stress-point analogue of the tensor loop's P_i + P_j with P = 2 pi r S / rho^2 (the
-    hoop force is added by the caller)."""
+    Cylindrical runs: the i terms take the weight w and the j terms w' of
+    ``sph.ring_pair_weights`` in place of m_j and Pi their mean (as in
+    ``solid.tensor_rates``; the hoop force is added by the caller)."""
     nc = s_pred.shape[2]
     for i in prange(n_real):
         shat = np.zeros(nc)
         acc = np.zeros(3)
         de = 0.0
         mu_max = 0.0
-        lbar = np.zeros((3, 3))
-        sm = np.empty((3, 3))
-        w = np.empty((3, 3))
         nv = np.zeros(3)
         inv_i = 1.0 / (rho[i] * rho[i])
         for k in range(offsets[i], offsets[i + 1]):
@@ -350,9 +397,6 @@ def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nb
                 r2 += dx * dx
                 vr += (v[i, d] - v[j, d]) * dx
             if r2 == 0.0:
-                for c in range(r_out.shape[2]):
-                    r_out[i, s, c] = 0.0
-                rate_out[i, s] = 0.0
                 continue
             r = math.sqrt(r2)
             for d in range(dim):
@@ -365,6 +409,7 @@ def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nb
                 mu_max = mu
             inv_j = 1.0 / (rho[j] * rho[j])
             broken = dmg[i, s] >= 1.0
+            wi, wj = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
             if broken:
                 pr_i = max(p[i], 0.0) * inv_i
                 pr_j = max(p[j], 0.0) * inv_j
@@ -393,57 +438,34 @@ def vsp_rates(x, v, m, h, rho, p, cs, ring, lg, gsh, dout, rm, kinv, offsets, nb
                            + shat[2] * nv[2] * nv[2]
                            + 2.0 * (shat[3] * nv[0] * nv[1] + shat[4] * nv[0] * nv[2]
                                     + shat[5] * nv[1] * nv[2]))
+                rnn_i = 0.0
+                rnn_j = 0.0
                 if use_as:
                     fn = (kernel_w(r, hij, dim) / kernel_w(q0 * hij, hij, dim)) ** as_exp
-                    rnn = 0.0
                     for a in range(dim):
                         for b in range(dim):
-                            rnn += nv[a] * nv[b] * (rm[i, a, b] + rm[j, a, b])
-                    sig_as = fn * rnn
-                else:
-                    sig_as = 0.0
-                sig = sig * (ring[i] * inv_i + ring[j] * inv_j) + sig_as
-            coef = sig - (pr_i + pr_j + pi_ij)
+                            rnn_i += nv[a] * nv[b] * rm[i, a, b]
+                            rnn_j += nv[a] * nv[b] * rm[j, a, b]
+                    rnn_i *= fn
+                    rnn_j *= fn
+                sig = wi * (sig * inv_i + rnn_i) + wj * (sig * inv_j + rnn_j)
+            pi_w = 0.5 * (wi + wj) * pi_ij
+            coef = sig - (wi * pr_i + wj * pr_j + pi_w)
             for d in range(dim):
-                acc[d] += m[j] * coef * dw_r * (x[i, d] - x[j, d])
-            de += m[j] * ((pr_i + 0.5 * pi_ij) - 0.5 * sig) * dw_r * vr
-            # stress-point rate (Jaumann) from the pair-mean velocity gradient
-            g = 0.5 * (gsh[i] + gsh[j])
-            if broken or g <= 0.0:
-                for c in range(r_out.shape[2]):
-                    r_out[i, s, c] = 0.0
-                rate_out[i, s] = 0.0
-                continue
-            for a in range(dim):
-                for b in range(dim):
-                    lbar[a, b] = 0.5 * (lg[i, a, b] + lg[j, a, b])
-            if bond_stretch:
-                nln = 0.0
-                for a in range(dim):
-                    for b in range(dim):
-                        nln += nv[a] * nv[b] * lbar[a, b]
-                extra = vr / r2 - nln
-                for a in range(dim):
-                    for b in range(dim):
-                        lbar[a, b] += extra * nv[a] * nv[b]
-            # hoop strain rate of the stress point: the pair mean of the particles' v_r / r
-            # (not (v_r,i + v_r,j) / (r_i + r_j), the midpoint interpolation, which is 0/0
-            # for a particle and its own mirror image across the axis and ill-conditioned
-            # for every pair straddling it; the mean is exact for v_r = a r, bounded near
-            # the axis, and the same value from both ends of the pair)
-            rate_out[i, s] = deviator_rate(lbar, s_pred[i, s], g, 0.5 * (dout[i] + dout[j]),
-                                           dim, r_out[i, s], sm, w)
+                acc[d] += coef * dw_r * (x[i, d] - x[j, d])
+            de += ((wi * pr_i + 0.5 * pi_w) - 0.5 * sig) * dw_r * vr
         for d in range(dim):
             a_out[i, d] = acc[d]
         dedt_out[i] = de
         mu_max_out[i] = mu_max
 
 
-def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg, rate,
+def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, rate,
                rate_p, plastic_rate, rho, p, T, phase, dim, coeffs,
                frac_stress, frac_limit, hoop, s_mean, ep_mean, d_mean, rate_mean, rate_p_mean,
                wp, code_out):
-    """Closing kick of the stress points, radial return (``return_fn``, total or plastic
+    """The stress points' drift S + dt dS/dt (rates ``r1`` of this step), radial return
+    (``return_fn``, total or plastic
     strain rate by ``plastic_rate``), plastic strain and its rate ``rate_p``, damage and
     fracture (bond normal stress -p + n.S.n at the fracture stress; with ``hoop``, in
     cylindrical runs, also the hoop stress -p + S_tt, S_tt = -(S_rr + S_zz): the stress
@@ -479,7 +501,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r0, r1, ep, dmg
                     s[i, sl, c] = 0.0
             else:
                 for c in range(nc):
-                    s[i, sl, c] += 0.5 * dt * (r0[i, sl, c] + r1[i, sl, c])
+                    s[i, sl, c] += dt * r1[i, sl, c]
                 g = 0.5 * (shear_fn(rho[i], T[i], p[i], coeffs) + shear_fn(rho[j], T[j], p[j], coeffs))
                 if g <= 0.0:
                     for c in range(nc):
@@ -598,7 +620,7 @@ class VSPSolidStage(SolidStageBase):
             "vsp_key": ("1", "stress-point keys per particle row: 128 * neighbour + image "
                              "code, sorted, padded with 2^62"),
             "vsp_S": ("Pa", f"stress-point deviatoric stress (row, slot, {comps})"),
-            "vsp_dS": ("Pa/s", "stress-point Jaumann stress rate at the current state"),
+            "vsp_dS": ("Pa/s", "stress-point Jaumann stress rate of the last step"),
             "vsp_eps_p": ("1", "stress-point equivalent plastic strain"),
             "vsp_damage": ("1", "stress-point damage (>= 1: broken)"),
             "vsp_rate": ("1/s", "stress-point equivalent strain rate"),
@@ -679,41 +701,55 @@ class VSPSolidStage(SolidStageBase):
         vsp_init_new(n, kmax, nl.offsets, nbrs, jslot, new_key, init_s, init_ep, init_d,
                      frac_limit, new_s, new_ep, new_d)
         self._contact_e = contact
-        self._r0 = new_r
         x["vsp_key"], x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"] = new_key, new_s, new_ep, new_d
         x["vsp_rate"] = new_rate
         x["vsp_rate_p"] = new_rate_p
         # particle velocity gradients, shear moduli, artificial stress
-        ext_m = ctx.ext(sim.density_mass() if hasattr(sim, "density_mass") else st.m)
+        ext_m = ctx.ext(sim.density_mass())
+        # the stress points drift with the half-step velocity at the new positions, as x
+        # does (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the
+        # configuration
         lg = np.zeros((n, 3, 3))
         bm = np.zeros((n, 3, 3))
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw)(
-            ctx.xe, ctx.ve, ext_m, ctx.ext(st.rho), ctx.ext(st.h), nl.offsets, nbrs, n, dim,
-            opts.kernel_correction != "none", lg, bm)
+            ctx.xe, ctx.v_drift, *sim.pair_masses(src), ctx.ext(st.rho), ctx.ext(st.h),
+            nl.offsets, nbrs, n, dim, opts.kernel_correction != "none", lg, bm)
         g = np.zeros(n)
-        s_pred = np.zeros_like(new_s)
-        rho_e, p_e, t_e, ph_e = ctx.ext(st.rho), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
         for sl, model in self.material_ranges(sim):
-            if sl.stop <= sl.start:
-                continue
-            shear, flow, _, coeffs, _ = self.model_kernels(model)
-            if model is None:
-                coeffs = np.array([0.0, 0.0])
-            g[sl] = specialize(_shear_pass, shear_fn=shear)(sl.start, sl.stop, st.rho, st.T, st.p,
-                                                            st.phase, coeffs)
-            # the cap takes the rate the flow stress takes: total, or the last plastic rate
-            rate_cap = new_rate_p if self.plastic_rate(model) else new_rate
-            specialize(vsp_predict, parallel=True, flow_fn=flow)(
-                sl.start, sl.stop, float(ctx.dt), nbrs, jslot, new_key, new_s, new_r, new_ep,
-                new_d, rate_cap, rho_e, p_e, t_e, ph_e, dim, coeffs, s_pred)
+            if sl.stop > sl.start:
+                shear, _, _, coeffs, _ = self.model_kernels(model)
+                if model is None:
+                    coeffs = np.array([0.0, 0.0])
+                g[sl] = specialize(_shear_pass, shear_fn=shear)(sl.start, sl.stop, st.rho, st.T,
+                                                                st.p, st.phase, coeffs)
         self._g = g
-        self._s_pred = s_pred
         self._jslot = jslot
         self._slot_of = slot_of
         self._lg = extend_tensor(lg, src, sign)
         self._gsh = ctx.ext(g)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._dout = ctx.ext(d_out)
+        r1 = np.zeros_like(new_s)
+        rate1 = np.zeros(new_s.shape[:2])
+        vsp_stress_rates(
+            ctx.xe, ctx.v_drift, self._lg, self._gsh, self._dout, nl.offsets, nbrs, slot_of,
+            new_s, new_d, n, dim, bool(opts.vsp_bond_stretch), r1, rate1)
+        s_pred = np.zeros_like(new_s)
+        rho_e, p_e, t_e, ph_e = ctx.ext(st.rho), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
+        for sl, model in self.material_ranges(sim):
+            if sl.stop <= sl.start:
+                continue
+            _, flow, _, coeffs, _ = self.model_kernels(model)
+            if model is None:
+                coeffs = np.array([0.0, 0.0])
+            # the cap takes the rate the flow stress takes: total, or the last plastic rate
+            rate_cap = new_rate_p if self.plastic_rate(model) else rate1
+            specialize(vsp_predict, parallel=True, flow_fn=flow)(
+                sl.start, sl.stop, float(ctx.dt), nbrs, jslot, new_key, new_s, r1, new_ep,
+                new_d, rate_cap, rho_e, p_e, t_e, ph_e, dim, coeffs, s_pred)
+        self._s_pred = s_pred
+        self._r1 = r1
+        self._rate1 = rate1
         # artificial stress from the particle-mean stress, projected on the line of centres
         rm = np.zeros((n, 3, 3))
         eps_as = float(opts.artificial_stress)
@@ -722,9 +758,6 @@ class VSPSolidStage(SolidStageBase):
                                  eps_as, dim, rm)
         self._use_as = bool(eps_as > 0.0 and np.any(rm != 0.0))
         if self._cyl:
-            # ring quantities (as TensorSolidStage): R / (2 pi r) in the planar pair loop
-            ring = 2.0 * np.pi * st.x[:, 0]
-            rm /= ring[:, None, None]
             # the particle's hoop stress S_tt = -(S_rr + S_zz) from the mean of the stress
             # the forces see (its own stress points, kernel-weighted as x["S"])
             s_bar = np.zeros((n, nc))
@@ -755,36 +788,25 @@ class VSPSolidStage(SolidStageBase):
         visc = sim.models.viscosity
         n = st.n
         mu_max = np.zeros(n)
-        r1 = np.zeros_like(self._s_pred)
-        rate = np.zeros(self._s_pred.shape[:2])
-        if self._cyl:
-            # planar loop on ring quantities (the core's hydro loop, TensorSolidStage)
-            ring = 2.0 * np.pi * st.x[:, 0]
-            rho_eff, p_eff = ring * st.rho, ring * st.p
-        else:
-            ring = np.ones(n)
-            rho_eff, p_eff = st.rho, st.p
+        r1, rate = self._r1, self._rate1
         loop = specialize(vsp_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
                           visc_pi=visc.pair_function())
-        loop(ctx.xe, ctx.ve, ctx.ext(st.m), ctx.ext(st.h), ctx.ext(rho_eff), ctx.ext(p_eff),
-                  ctx.ext(st.cs), ctx.ext(ring), self._lg, self._gsh, self._dout, self._rm,
-                  self._kinv, ctx.nl.offsets, ctx.nl.indices, self._slot_of, self._s_pred,
-                  x["vsp_damage"], n, visc.coefficients(), self.dim,
-                  self._use_as, float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
-                  self.opts.vsp_shear_correction != "none", bool(self.opts.vsp_bond_stretch),
-                  st.a, st.dedt, mu_max, r1, rate)
+        loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
+             ctx.ext(st.p), ctx.ext(st.cs), self._rm, self._kinv, ctx.nl.offsets,
+             ctx.nl.indices, self._slot_of, self._s_pred, x["vsp_damage"], n,
+             visc.coefficients(), self.dim, self._use_as,
+             float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
+             self.opts.vsp_shear_correction != "none", st.a, st.dedt, mu_max)
         if self._cyl:
-            # hoop force -sigma_tt / (rho r) = (p - S_tt) / (rho r) on a_r and its work
-            # sigma_tt v_r / (rho r) in e (the pair cancels exactly in the total energy);
-            # a fractured particle carries no hoop tension (p -> max(p, 0), S_tt = 0 already
-            # on its broken stress points)
+            # hoop force and work (Simulation.add_ring_hoop); a fractured particle carries no
+            # hoop tension (p -> max(p, 0), S_tt = 0 already on its broken stress points)
             p_h = st.p
             broken = x["damage"] >= float(self.opts.fractured_fraction)
             if broken.any():
                 p_h = np.where(broken, np.maximum(st.p, 0.0), st.p)
-            hoop = (p_h - self._s_tt) / (st.rho * st.x[:, 0])
-            st.a[:, 0] += hoop
-            st.dedt -= hoop * ctx.ve[:n, 0]
+            v = ctx.ve[:n]
+            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, p_h, self._s_tt,
+                              sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v), v)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0
@@ -815,7 +837,7 @@ class VSPSolidStage(SolidStageBase):
             specialize(vsp_return, parallel=True, kernel_w=w, shear_fn=shear, fail_fn=fail,
                        return_fn=return_function(flow))(
                        sl.start, sl.stop, float(dt), self._xe, h_e, self._nbrs, self._jslot,
-                       x["vsp_key"], self._contact_e, x["vsp_S"], self._r0, x["vsp_dS"],
+                       x["vsp_key"], self._contact_e, x["vsp_S"], x["vsp_dS"],
                        x["vsp_eps_p"], x["vsp_damage"], x["vsp_rate"], x["vsp_rate_p"],
                        self.plastic_rate(model), rho_e, p_e, t_e, ph_e,
                        self.dim, coeffs, fstress,

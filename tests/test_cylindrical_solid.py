@@ -169,28 +169,25 @@ def test_stress_power_of_a_uniform_expansion_includes_the_hoop_work(formulation)
         assert ds[:, 1] == pytest.approx(2.0 * g * (b - third), rel=1e-9)
 
 
-@pytest.mark.parametrize(("geometry", "strength"), [
-    ("2d", "elastic"),
-    ("2d", "none"),
-    ("cylindrical", "none"),
-    pytest.param("cylindrical", "elastic", marks=pytest.mark.xfail(strict=True, reason=(
-        "open defect (docs/solid.md 4.3, session 5): a resting solid of revolution with "
-        "strength is unstable to small perturbations without viscosity"))),
+@pytest.mark.parametrize(("geometry", "strength", "formulation"), [
+    ("2d", "elastic", "tensor"),
+    ("2d", "elastic", "vsp"),
+    ("2d", "none", "tensor"),
+    ("cylindrical", "none", "tensor"),
+    ("cylindrical", "elastic", "tensor"),
+    ("cylindrical", "elastic", "vsp"),
 ])
-def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength):
+def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength, formulation):
     """A copper rod (r 3.81 mm, 12.2 mm long, 0.762 mm spacing: the Taylor bar's 5 across
     R0, 80 particles), linear EOS, elastic or no strength, free surfaces, no viscosity and
     a fixed h (``variable_h: false``; with h tied to the density every step the planar
     rod is unstable as well), given 1 cm/s random velocities: over 20 us the kinetic
-    energy must not grow above 10 times its start (energy is conserved; a growing mode
-    feeds on e, which the linear EOS does not feel). Plane strain (the half rod against a
-    mirror at x = 0): at most 0.99 of the start. Cylindrical, the same lattice as rings:
-    2.8e5 (elastic) and 52 (no strength) times the start with the eta-form pressure force;
-    with its variational partner of the ring density (session 5, docs/physics.md) 1.0
-    without strength, and still unstable with it (the solid stage keeps the eta-form).
-    The Taylor bar's rod at rest on its anvil (Johnson-Cook copper, Balsara switch,
-    which is nearly off at such small rates) grows 4e4 times in 30 us, with or without
-    variable h (docs/solid.md 4.3). Strict xfail: passes once the defect is fixed."""
+    energy must not grow above 10 times its start (a growing mode feeds on e, which the
+    linear EOS does not feel). Before session 6 the rings grew 52 times without strength
+    (the eta-form pressure force, not the partner of the ring density) and 2.8e5 times
+    with it (also the stress integrated with the predicted velocity, which drifts off the
+    configuration: test_stress_drift.py); now none exceeds its start (docs/physics.md,
+    "Cylindrical forces"; docs/solid.md section 2)."""
     mat = '{eos: {name: linear, rho0: "8960 kg/m^3", bulk_modulus: "139 GPa"}'
     if strength == "elastic":
         mat += ', strength: {name: elastic_plastic, G: "46 GPa", Y0: "100 GPa"}'
@@ -199,6 +196,7 @@ def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength)
         geometry: {geometry}
         viscosity: {{name: monaghan, alpha: 0.0, beta: 0.0}}
         sph: {{variable_h: false}}
+        solid: {{formulation: {formulation}}}
         materials:
           cu: {mat}}}
         bodies:
@@ -216,6 +214,7 @@ def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength)
     while not sim.done():
         sim.step()
         ke_max = max(ke_max, st.kinetic_energy())
+    print(f"{geometry} {strength} {formulation}: largest KE / start {ke_max / ke0:.3g}")
     assert ke_max <= 10.0 * ke0
 
 
