@@ -25,7 +25,7 @@ from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import find_neighbours
-from .sph import density_loop, hydro_loop, ring_loop, ring_weights, smoothing_length_from_density
+from .sph import density_loop, hydro_loop, ring_loop, ring_weights, smoothing_length_from_density, sums_loop
 from .stages import EvalContext, Stage
 from .state import ParticleState
 from .units import fields_to_si
@@ -317,9 +317,24 @@ class Simulation:
             m = self._ext(st.m, src)
             return m, m, ones, self._ext(ones, src)
         r = st.x[:, 0]
-        beta, _ = ring_weights(r, st.h)
+        beta = self.ring_beta[0]
         return (self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.m / (2.0 * np.pi), src),
                 1.0 / r, self._ext(beta, src))
+
+    @property
+    def ring_beta(self) -> tuple[np.ndarray, np.ndarray]:
+        """(beta, d beta / dr) of the ring density at the positions of the last density sum
+        (``sph.ring_weights``)."""
+        return self._ring["beta"], self._ring["dbeta"]
+
+    def ring_sums(self, nl, xe, src, *weights) -> np.ndarray:
+        """(n, k): the kernel sums sum_j w_j W_ij of k per-particle weights, one pass."""
+        st = self.state
+        w = np.stack([self._ext(a, src) for a in weights], axis=1)
+        out = np.zeros((st.n, len(weights)))
+        sums_loop(self.models.kernel)(xe, w, self._ext(st.h, src), nl.offsets, nl.indices,
+                                      st.n, st.dim, out)
+        return out
 
     def _neighbours(self, x, v, h):
         st = self.state
@@ -363,17 +378,11 @@ class Simulation:
         # rings: rho = c [beta sum_j (m_j / 2 pi r_j) W + (1 - beta) sum_j m_j W / 2 pi r]
         # (sph.ring_weights); both sums are kept for the hoop force (add_ring_hoop)
         r = st.x[:, 0]
-        loop = density_loop(self.models.kernel)
-        ones, none = self._ext(np.ones(st.n), src), np.zeros(st.n)
-        s_mu, s_m = np.zeros(st.n), np.zeros(st.n)
-        loop(xe, self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.h, src), ones, none,
-             nl.offsets, nl.indices, st.n, st.dim, s_mu)
-        loop(xe, self._ext(st.m, src), self._ext(st.h, src), ones, none, nl.offsets,
-             nl.indices, st.n, st.dim, s_m)
-        s_m /= 2.0 * np.pi * r
-        beta, _ = ring_weights(r, st.h)
+        sums = self.ring_sums(nl, xe, src, st.m / (2.0 * np.pi * r), st.m)
+        s_mu, s_m = sums[:, 0], sums[:, 1] / (2.0 * np.pi * r)
+        beta, dbeta = ring_weights(r, st.h)
         st.rho[:] = st.rho_corr * (beta * s_mu + (1.0 - beta) * s_m) + resid
-        self._ring_sums = (s_mu, s_m)
+        self._ring = {"beta": beta, "dbeta": dbeta, "s_mu": s_mu, "s_m": s_m}
 
     def _eos(self, rho, e):
         st = self.state
@@ -421,26 +430,23 @@ class Simulation:
             self._ext(st.rho_corr * st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices,
             st.n, visc.coefficients(), st.a, st.dedt, mu_max)
         v = v_pred[: st.n]
-        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), self.ring_hoop_rate(nl, xe, src, v),
-                           v)
+        (rate,) = self.ring_hoop_rates(nl, xe, src, v)
+        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), rate, v)
 
-    def ring_hoop_rate(self, nl, xe, src, v) -> np.ndarray:
-        """The kernel-smoothed hoop strain rate of the rings, 1/s:
+    def ring_hoop_rates(self, nl, xe, src, *velocities) -> list[np.ndarray]:
+        """The kernel-smoothed hoop strain rate of the rings for each velocity field, 1/s:
         (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r (exact for v_r = a r);
         the beta part of the ring density changes with it (``add_ring_hoop``)."""
         st = self.state
         r = st.x[:, 0]
-        out = np.zeros(st.n)
-        density_loop(self.models.kernel)(
-            xe, self._ext(self.density_mass() * v[:, 0] / r, src), self._ext(st.h, src),
-            self._ext(np.ones(st.n), src), np.zeros(st.n), nl.offsets, nl.indices, st.n,
-            st.dim, out)
-        return st.rho_corr * out / st.rho
+        mu = self.density_mass()
+        sums = self.ring_sums(nl, xe, src, *(mu * v[: st.n, 0] / r for v in velocities))
+        return [st.rho_corr * sums[:, c] / st.rho for c in range(len(velocities))]
 
     def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate, v):
         """The hoop force of sigma_tt = -p + S_tt on the rings, added to ``state.a`` with its
         work in ``state.dedt`` (pressure p and hoop deviator S_tt in Pa; ``hoop_rate`` from
-        ``ring_hoop_rate`` and v at the same velocities). With A = c p / rho^2:
+        ``ring_hoop_rates`` and v at the same velocities). With A = c p / rho^2:
 
         - pressure, the hoop part of minus the gradient of sum m e(rho):
           a_r += A [(1 - beta) S_m / (2 pi r^2) - beta' (S_mu - S_m / (2 pi r))]
@@ -454,14 +460,10 @@ class Simulation:
         st = self.state
         r = st.x[:, 0]
         c = st.rho_corr
-        beta, dbeta = ring_weights(r, st.h)
-        s_mu, s_m = self._ring_sums
+        ring = self._ring
+        beta, dbeta, s_mu, s_m = ring["beta"], ring["dbeta"], ring["s_mu"], ring["s_m"]
         q = beta * (p - s_tt)
-        s_hoop = np.zeros(st.n)
-        density_loop(self.models.kernel)(
-            xe, self._ext(st.m * c * q / st.rho**2, src), self._ext(st.h, src),
-            self._ext(np.ones(st.n), src), np.zeros(st.n), nl.offsets, nl.indices, st.n,
-            st.dim, s_hoop)
+        s_hoop = self.ring_sums(nl, xe, src, st.m * c * q / st.rho**2)[:, 0]
         a_p = c * p / st.rho**2
         local = (a_p * ((1.0 - beta) * s_m / r - dbeta * (s_mu - s_m))
                  - (1.0 - beta) * s_tt / (st.rho * r))

@@ -31,7 +31,7 @@ import numpy as np
 from .errors import ConfigError, PluginError
 from .jit import njit, prange
 from .specialize import specialize
-from .sph import ring_pair_weights, ring_weights
+from .sph import ring_pair_weights
 from .stages import EvalContext, Stage
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -820,14 +820,15 @@ class SolidStageBase(Stage):
     def _out_of_plane_rate(self, sim, ctx) -> np.ndarray:
         """Strain rate normal to the plane of a 2-D run: 0 (plane strain), or the hoop
         strain rate of an axisymmetric run, (1 - beta) v_r / r + beta (the kernel-smoothed
-        v_r / r, ``Simulation.ring_hoop_rate``), beta of ``sph.ring_weights``; its partner
+        v_r / r, ``Simulation.ring_hoop_rates``), beta of ``sph.ring_weights``; its partner
         force is in ``Simulation.add_ring_hoop``."""
         st = sim.state
         if not getattr(sim, "cylindrical", False):
             return np.zeros(st.n)
         v = ctx.v_drift[: st.n]
-        beta, _ = ring_weights(st.x[:, 0], st.h)
-        smooth = sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v)
+        beta = sim.ring_beta[0]
+        # with the smoothed rate at the predicted velocity for the hoop work (``rates``)
+        smooth, self._hoop_rate_ve = sim.ring_hoop_rates(ctx.nl, ctx.xe, ctx.src, v, ctx.ve)
         return (1.0 - beta) * v[:, 0] / st.x[:, 0] + beta * smooth
 
     def elastic_energy(self, sim) -> float:
@@ -963,8 +964,7 @@ class TensorSolidStage(SolidStageBase):
         if cyl:
             v = ctx.ve[: st.n]
             sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p,
-                              -(self._s_used[:, 0] + self._s_used[:, 1]),
-                              sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v), v)
+                              -(self._s_used[:, 0] + self._s_used[:, 1]), self._hoop_rate_ve, v)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0

@@ -172,6 +172,27 @@ def ring_loop(kernel, viscosity):
                       visc_pi=viscosity.pair_function())
 
 
+def kernel_sums(x, w, h, offsets, nbrs, n_real, dim, out):
+    """out[i, c] = sum_j w[j, c] W(|x_i - x_j|, h_ij), self term included: several kernel
+    sums in one pass over the neighbours (the cylindrical density and hoop terms)."""
+    nc = w.shape[1]
+    for i in prange(n_real):
+        w0 = kernel_w(0.0, h[i], dim)
+        for c in range(nc):
+            out[i, c] = w[i, c] * w0
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbrs[k]
+            r2 = pair_separation(x, i, j, dim)[3]
+            wk = kernel_w(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
+            for c in range(nc):
+                out[i, c] += w[j, c] * wk
+
+
+def sums_loop(kernel):
+    """``kernel_sums`` compiled for this kernel plugin."""
+    return specialize(kernel_sums, parallel=True, kernel_w=kernel.functions()[0])
+
+
 def density_loop(kernel):
     """``summation_density`` compiled for this kernel plugin."""
     return specialize(summation_density, parallel=True, kernel_w=kernel.functions()[0])

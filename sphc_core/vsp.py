@@ -805,8 +805,7 @@ class VSPSolidStage(SolidStageBase):
             if broken.any():
                 p_h = np.where(broken, np.maximum(st.p, 0.0), st.p)
             v = ctx.ve[:n]
-            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, p_h, self._s_tt,
-                              sim.ring_hoop_rate(ctx.nl, ctx.xe, ctx.src, v), v)
+            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, p_h, self._s_tt, self._hoop_rate_ve, v)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0
