@@ -25,7 +25,7 @@ from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import find_neighbours
-from .sph import density_loop, hydro_loop, ring_loop, ring_weights, smoothing_length_from_density, sums_loop
+from .sph import density_loop, hydro_loop, ring_loop, smoothing_length_from_density, sums_loop
 from .stages import EvalContext, Stage
 from .state import ParticleState
 from .units import fields_to_si
@@ -309,23 +309,15 @@ class Simulation:
         return st.m
 
     def pair_masses(self, src):
-        """(ma, mb, rinv, beta) extended to the ghosts, for ``sph.ring_pair_weights``: the
-        ring weights (cylindrical) or the masses twice with rinv = beta = 1 (planar, 3-D)."""
+        """(ma, mb, rinv) extended to the ghosts, for ``sph.ring_pair_weights``: the ring
+        weights (cylindrical) or the masses twice with rinv = 1 (planar, 3-D)."""
         st = self.state
         if not self.cylindrical:
-            ones = np.ones(st.n)
             m = self._ext(st.m, src)
-            return m, m, ones, self._ext(ones, src)
+            return m, m, np.ones(st.n)
         r = st.x[:, 0]
-        beta = self.ring_beta[0]
         return (self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.m / (2.0 * np.pi), src),
-                1.0 / r, self._ext(beta, src))
-
-    @property
-    def ring_beta(self) -> tuple[np.ndarray, np.ndarray]:
-        """(beta, d beta / dr) of the ring density at the positions of the last density sum
-        (``sph.ring_weights``)."""
-        return self._ring["beta"], self._ring["dbeta"]
+                1.0 / r)
 
     def ring_sums(self, nl, xe, src, *weights) -> np.ndarray:
         """(n, k): the kernel sums sum_j w_j W_ij of k per-particle weights, one pass."""
@@ -370,19 +362,9 @@ class Simulation:
         resid = st.extra.get("rho_resid")
         if resid is None:
             resid = np.zeros(st.n)
-        if not self.cylindrical:
-            density_loop(self.models.kernel)(
-                xe, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho_corr, src),
-                resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
-            return
-        # rings: rho = c [beta sum_j (m_j / 2 pi r_j) W + (1 - beta) sum_j m_j W / 2 pi r]
-        # (sph.ring_weights); both sums are kept for the hoop force (add_ring_hoop)
-        r = st.x[:, 0]
-        sums = self.ring_sums(nl, xe, src, st.m / (2.0 * np.pi * r), st.m)
-        s_mu, s_m = sums[:, 0], sums[:, 1] / (2.0 * np.pi * r)
-        beta, dbeta = ring_weights(r, st.h)
-        st.rho[:] = st.rho_corr * (beta * s_mu + (1.0 - beta) * s_m) + resid
-        self._ring = {"beta": beta, "dbeta": dbeta, "s_mu": s_mu, "s_m": s_m}
+        density_loop(self.models.kernel)(
+            xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
+            self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
 
     def _eos(self, rho, e):
         st = self.state
@@ -424,51 +406,43 @@ class Simulation:
         with the mean of the pair's two weights (docs/physics.md, "Cylindrical forces")."""
         st = self.state
         visc = self.models.viscosity
-        ma, mb, rinv, beta = self.pair_masses(src)
+        ma, mb, rinv = self.pair_masses(src)
         ring_loop(self.models.kernel, visc)(
-            xe, ve, ma, mb, rinv, beta, self._ext(st.h, src), self._ext(st.rho, src),
+            xe, ve, ma, mb, rinv, self._ext(st.h, src), self._ext(st.rho, src),
             self._ext(st.rho_corr * st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices,
             st.n, visc.coefficients(), st.a, st.dedt, mu_max)
         v = v_pred[: st.n]
         (rate,) = self.ring_hoop_rates(nl, xe, src, v)
-        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), rate, v)
+        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), rate)
 
     def ring_hoop_rates(self, nl, xe, src, *velocities) -> list[np.ndarray]:
         """The kernel-smoothed hoop strain rate of the rings for each velocity field, 1/s:
-        (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r (exact for v_r = a r);
-        the beta part of the ring density changes with it (``add_ring_hoop``)."""
+        (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r (exact for v_r = a r):
+        the rate at which the ring density changes through mu alone (``add_ring_hoop``)."""
         st = self.state
         r = st.x[:, 0]
         mu = self.density_mass()
         sums = self.ring_sums(nl, xe, src, *(mu * v[: st.n, 0] / r for v in velocities))
         return [st.rho_corr * sums[:, c] / st.rho for c in range(len(velocities))]
 
-    def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate, v):
+    def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate):
         """The hoop force of sigma_tt = -p + S_tt on the rings, added to ``state.a`` with its
         work in ``state.dedt`` (pressure p and hoop deviator S_tt in Pa; ``hoop_rate`` from
-        ``ring_hoop_rates`` and v at the same velocities). With A = c p / rho^2:
+        ``ring_hoop_rates`` at the velocities of the pair work): the hoop part of minus the
+        gradient of sum m e(rho) for the pressure, and the partner of the hoop strain rate
+        ``hoop_rate`` the solid stages give the deviator,
 
-        - pressure, the hoop part of minus the gradient of sum m e(rho):
-          a_r += A [(1 - beta) S_m / (2 pi r^2) - beta' (S_mu - S_m / (2 pi r))]
-          (S_mu, S_m the density's two sums) and the kernel sum of its beta part,
-          (1 / 2 pi r_k^2) sum_i m_i c_i beta_i p_i / rho_i^2 W_ik;
-        - deviator, the partner of the strain rate (1 - beta) v_r / r + beta hoop_rate the
-          solid stages give it: a_r -= (1 - beta) S_tt / (rho r) and the same kernel sum
-          of beta_i S_tt,i.
-        The work: -(local terms) v_r and -(beta (p - S_tt) / rho) hoop_rate, so the pair
-        cancels exactly in the total energy."""
+        a_r += (1 / 2 pi r_k^2) sum_i m_i c_i (p_i - S_tt,i) / rho_i^2 W_ik (self term
+        included; tends to -sigma_tt / (rho r) for smooth fields),
+        de  -= ((p_k - S_tt,k) / rho_k) hoop_rate_k,
+
+        so the pair cancels exactly in the total energy."""
         st = self.state
         r = st.x[:, 0]
-        c = st.rho_corr
-        ring = self._ring
-        beta, dbeta, s_mu, s_m = ring["beta"], ring["dbeta"], ring["s_mu"], ring["s_m"]
-        q = beta * (p - s_tt)
-        s_hoop = self.ring_sums(nl, xe, src, st.m * c * q / st.rho**2)[:, 0]
-        a_p = c * p / st.rho**2
-        local = (a_p * ((1.0 - beta) * s_m / r - dbeta * (s_mu - s_m))
-                 - (1.0 - beta) * s_tt / (st.rho * r))
-        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r) + local
-        st.dedt -= q / st.rho * hoop_rate + local * v[:, 0]
+        q = p - s_tt
+        s_hoop = self.ring_sums(nl, xe, src, st.m * st.rho_corr * q / st.rho**2)[:, 0]
+        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r)
+        st.dedt -= q / st.rho * hoop_rate
 
     def _stable_dt(self, prev: float) -> float:
         st, opts = self.state, self.deck.sph

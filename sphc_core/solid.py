@@ -337,8 +337,8 @@ def artificial_stress_tensor(s, p, rho, eps, dim, out):
 # ---------------------------------------------------------------------------------------
 
 
-def corrected_velocity_gradient(x, v, ma, mb, rinv, beta, rho, h, offsets, nbrs, n_real, dim,
-                                correct, lg_out, b_out):
+def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_real, dim, correct,
+                                lg_out, b_out):
     """Template (``kernel_dwdr`` bound by ``specialize``), scalar accumulators in 2-D.
 
     L_i = [sum_j (w_ij/rho_i) (v_j - v_i) (x) grad_i W_ij] . B_i with the correction
@@ -346,7 +346,7 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, beta, rho, h, offsets, nbrs,
     fields; Randles & Libersky 1996, Bonet & Lok 1999). B_i = I when ``correct`` is False
     or the matrix is ill-conditioned (fewer than dim independent neighbour directions).
     w_ij = m_j, or in cylindrical runs the ring density's weight of j in i
-    (``sph.ring_pair_weights`` from ``ma, mb, rinv, beta``), which makes the stress force
+    (``sph.ring_pair_weights`` from ``ma, mb, rinv``), which makes the stress force
     of ``tensor_rates`` the exact partner of this L."""
     for i in prange(n_real):
         if dim != 2:
@@ -361,7 +361,7 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, beta, rho, h, offsets, nbrs,
                 if r2 == 0.0:
                     continue
                 r = math.sqrt(r2)
-                wm = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)[0]
+                wm = ring_pair_weights(ma, mb, rinv[i], j)[0]
                 w = wm / rho[i] * kernel_dwdr(r, 0.5 * (h[i] + h[j]), dim) / r
                 for a in range(dim):
                     for b in range(dim):
@@ -405,7 +405,7 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, beta, rho, h, offsets, nbrs,
             if r2 == 0.0:
                 continue
             r = math.sqrt(r2)
-            wm = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)[0]
+            wm = ring_pair_weights(ma, mb, rinv[i], j)[0]
             w = wm * kernel_dwdr(r, 0.5 * (hi + h[j]), 2) / r
             gx = w * dx
             gy = w * dy
@@ -585,8 +585,8 @@ def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, da
                 rm_out[i, a, b] = rtmp[a, b]
 
 
-def tensor_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real,
-                 visc_coeffs, dim, use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
+def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
+                 dim, use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
     ``kernel_dwdr``, ``visc_pi`` bound by ``specialize``):
@@ -648,7 +648,7 @@ def tensor_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, vf, pm, rm, offsets, n
                     fn *= fn
                 else:
                     fn = fn ** as_exp
-            wi, wj = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
+            wi, wj = ring_pair_weights(ma, mb, rinv[i], j)
             pi_w = 0.5 * (wi + wj) * pi_ij
             iso = (wi * pr_i + wj * p[j] / (rho[j] * rho[j]) + pi_w) * dw_r
             g0 = dw_r * d0
@@ -819,17 +819,16 @@ class SolidStageBase(Stage):
 
     def _out_of_plane_rate(self, sim, ctx) -> np.ndarray:
         """Strain rate normal to the plane of a 2-D run: 0 (plane strain), or the hoop
-        strain rate of an axisymmetric run, (1 - beta) v_r / r + beta (the kernel-smoothed
-        v_r / r, ``Simulation.ring_hoop_rates``), beta of ``sph.ring_weights``; its partner
-        force is in ``Simulation.add_ring_hoop``."""
+        strain rate of an axisymmetric run, the kernel-smoothed v_r / r the ring density
+        sees (``Simulation.ring_hoop_rates``), whose partner force is the kernel sum of
+        ``Simulation.add_ring_hoop``. Keeps the same rate at the predicted velocity for the
+        hoop work (``rates``)."""
         st = sim.state
         if not getattr(sim, "cylindrical", False):
             return np.zeros(st.n)
-        v = ctx.v_drift[: st.n]
-        beta = sim.ring_beta[0]
-        # with the smoothed rate at the predicted velocity for the hoop work (``rates``)
-        smooth, self._hoop_rate_ve = sim.ring_hoop_rates(ctx.nl, ctx.xe, ctx.src, v, ctx.ve)
-        return (1.0 - beta) * v[:, 0] / st.x[:, 0] + beta * smooth
+        rate, self._hoop_rate_ve = sim.ring_hoop_rates(ctx.nl, ctx.xe, ctx.src,
+                                                       ctx.v_drift, ctx.ve)
+        return rate
 
     def elastic_energy(self, sim) -> float:
         """sum m S:S / (4 G rho): the elastic shear energy (a part of sum m e), J."""
@@ -962,9 +961,8 @@ class TensorSolidStage(SolidStageBase):
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
              st.a, st.dedt, mu_max)
         if cyl:
-            v = ctx.ve[: st.n]
             sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p,
-                              -(self._s_used[:, 0] + self._s_used[:, 1]), self._hoop_rate_ve, v)
+                              -(self._s_used[:, 0] + self._s_used[:, 1]), self._hoop_rate_ve)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from .jit import njit, prange
 from .specialize import specialize
 
@@ -98,21 +96,19 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, dim,
 
 
 @njit
-def ring_pair_weights(ma, mb, rinv_i, beta_i, beta_j, j):
+def ring_pair_weights(ma, mb, rinv_i, j):
     """(m_j phi_ij, m_j phi_ji): the weights of pair (i, j) in the ring density
-    rho_i = c_i sum_j m_j phi_ij W_ij, phi_ij = beta_i / (2 pi r_j) + (1 - beta_i) / (2 pi r_i)
-    (``ring_weights``), from ``ma`` = m / (2 pi r), ``mb`` = m / (2 pi) and ``rinv`` = 1 / r.
-    The first is the weight of j in i's own density (and velocity gradient), the second that
-    of i in j's, m_j phi_ji. Since m_i w(i, j) = m_j w'(j, i), a pair term
-    m_i (w X_i + w' X_j) is symmetric in i and j and conserves momentum. Planar runs pass
-    ma = mb = m, rinv = 1: both weights are m_j."""
-    wa = ma[j]
-    wb = mb[j] * rinv_i
-    return beta_i * wa + (1.0 - beta_i) * wb, beta_j * wb + (1.0 - beta_j) * wa
+    rho_i = c_i sum_j m_j phi_ij W_ij, phi_ij = 1 / (2 pi r_j) (Petschek & Libersky 1993),
+    from ``ma`` = m / (2 pi r), ``mb`` = m / (2 pi) and ``rinv`` = 1 / r: (mu_j, mu_j r_j / r_i).
+    The first is the weight of j in i's own density (and velocity gradient), the second
+    that of i in j's. Since m_i w(i, j) = m_j w'(j, i), a pair term m_i (w X_i + w' X_j) is
+    symmetric in i and j and conserves momentum. Planar runs pass ma = mb = m, rinv = 1:
+    both weights are m_j."""
+    return ma[j], mb[j] * rinv_i
 
 
-def ring_hydro_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, offsets, nbrs, n_real,
-                     visc_coeffs, a_out, dedt_out, mu_max_out):
+def ring_hydro_rates(x, v, ma, mb, rinv, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs,
+                     a_out, dedt_out, mu_max_out):
     """The pair part of the cylindrical momentum and energy equations (2-D, x = (r, z)):
     ``hydro_rates`` with the ring weights (w, w') = ``ring_pair_weights`` in place of m_j,
 
@@ -141,7 +137,7 @@ def ring_hydro_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, offsets, nbrs, n_r
                                 visc_coeffs)
             if mu > mu_max:
                 mu_max = mu
-            w_own, w_other = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
+            w_own, w_other = ring_pair_weights(ma, mb, rinv[i], j)
             w_visc = 0.5 * (w_own + w_other) * pi_ij
             f = (w_own * pr_i + w_other * p[j] / (rho[j] * rho[j]) + w_visc) * dw_r
             ax -= f * dx
@@ -151,19 +147,6 @@ def ring_hydro_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, offsets, nbrs, n_r
         a_out[i, 1] = ay
         dedt_out[i] = de
         mu_max_out[i] = mu_max
-
-
-def ring_weights(r, h):
-    """(beta, d beta / dr) of the ring density (``ring_pair_weights``): 1 within one
-    smoothing length of the axis, where the density sums the rings' own mass per unit
-    length m / (2 pi r) (exact for a uniform density up to the axis, Petschek & Libersky
-    1993), 0 beyond two, where it is the area density over the particle's own 2 pi r
-    (its hoop strain is its own v_r / r, and a free surface parallel to the axis feels the
-    whole hoop stress), linear between."""
-    u = 2.0 - r / h
-    beta = np.clip(u, 0.0, 1.0)
-    dbeta = np.where((u > 0.0) & (u < 1.0), -1.0 / h, 0.0)
-    return beta, dbeta
 
 
 def ring_loop(kernel, viscosity):

@@ -360,7 +360,7 @@ def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_
                                            dim, r_out[i, s], sm, w)
 
 
-def vsp_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_of,
+def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_of,
               s_pred, dmg, n_real, visc_coeffs, dim, use_as, as_exp, q0, shear_corr,
               a_out, dedt_out, mu_max_out):
     """Momentum and energy with central stress-point forces.
@@ -409,7 +409,7 @@ def vsp_rates(x, v, ma, mb, rinv, beta, h, rho, p, cs, rm, kinv, offsets, nbrs, 
                 mu_max = mu
             inv_j = 1.0 / (rho[j] * rho[j])
             broken = dmg[i, s] >= 1.0
-            wi, wj = ring_pair_weights(ma, mb, rinv[i], beta[i], beta[j], j)
+            wi, wj = ring_pair_weights(ma, mb, rinv[i], j)
             if broken:
                 pr_i = max(p[i], 0.0) * inv_i
                 pr_j = max(p[j], 0.0) * inv_j
@@ -804,8 +804,7 @@ class VSPSolidStage(SolidStageBase):
             broken = x["damage"] >= float(self.opts.fractured_fraction)
             if broken.any():
                 p_h = np.where(broken, np.maximum(st.p, 0.0), st.p)
-            v = ctx.ve[:n]
-            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, p_h, self._s_tt, self._hoop_rate_ve, v)
+            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, p_h, self._s_tt, self._hoop_rate_ve)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0

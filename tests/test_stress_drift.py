@@ -93,7 +93,7 @@ def test_elastic_block_has_no_growing_mode(geometry, correction):
 def test_elastic_block_growth_with_defaults_is_small(geometry):
     """Defaults (kernel correction in the rate only, artificial stress 0.3): neither is the
     partner of a stored energy, so the fastest mode grows slightly, measured 1 + 5e-4
-    (plane strain) and 1 + 2e-4 (cylindrical) per step (before session 6: 1 + 0.0057 and
+    (plane strain) and 1 + 3e-4 (cylindrical) per step (before session 6: 1 + 0.0057 and
     1 + 0.027)."""
     jac = one_step_map(geometry, "tensor", "kernel_correction: rate")
     assert np.abs(np.linalg.eigvals(jac)).max() - 1.0 < 2e-3
@@ -102,7 +102,7 @@ def test_elastic_block_growth_with_defaults_is_small(geometry):
 def test_vsp_plane_block_has_no_growing_mode():
     """Virtual stress points, plane strain, full kernel correction, no artificial stress:
     measured 1 + 5e-7 per step (before session 6: 1 + 0.022). Its cylindrical counterpart
-    grows by 1e-3 per step (the hoop force from the particle-mean stress is not the exact
+    grows by 5e-3 per step (the hoop force from the particle-mean stress is not the exact
     partner of the stress points' hoop rate; docs/solid.md section 3)."""
     jac = one_step_map("2d", "vsp", "kernel_correction: full, artificial_stress: 0.0")
     assert np.abs(np.linalg.eigvals(jac)).max() - 1.0 < 1e-5
