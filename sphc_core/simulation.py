@@ -301,8 +301,9 @@ class Simulation:
         return cached
 
     def density_mass(self) -> np.ndarray:
-        """The mass per unit volume of the kernel: m, or m / (2 pi r) for rings
-        (cylindrical; the ring's mass per unit length of its circumference)."""
+        """The mass that enters the density sum: m, or m / (2 pi r) for rings (cylindrical),
+        which makes the summation exact for uniform density up to the axis (mirror ghosts)
+        and carries the hoop compression (Petschek & Libersky 1993)."""
         st = self.state
         if self.cylindrical:
             return st.m / (2.0 * np.pi * st.x[:, 0])
@@ -401,9 +402,9 @@ class Simulation:
 
     def _ring_rates(self, nl, xe, ve, src, v_pred, mu_max):
         """Cylindrical pressure force and work as the exact partner of the ring density
-        (``_density``, ``sph.ring_weights``): minus the gradient of sum_i m_i e_i(rho_i),
-        pair part in ``sph.ring_hydro_rates``, hoop part in ``add_ring_hoop``; the viscosity
-        with the mean of the pair's two weights (docs/physics.md, "Cylindrical forces")."""
+        (``_density``): minus the gradient of sum_i m_i e_i(rho_i), pair part in
+        ``sph.ring_hydro_rates``, hoop part in ``add_ring_hoop``; the viscosity with the
+        mean of the pair's two weights (docs/physics.md, "Forces: the exact partners")."""
         st = self.state
         visc = self.models.viscosity
         ma, mb, rinv = self.pair_masses(src)

@@ -952,9 +952,9 @@ class TensorSolidStage(SolidStageBase):
         loop = specialize(tensor_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
                           visc_pi=visc.pair_function())
         # cylindrical: with the ring weights the pair terms are the partners of the ring
-        # density and of L (docs/physics.md, "Cylindrical forces"); the pressure without the
-        # quiet-start factor c, as in planar runs: the stress force has none, and at a free
-        # surface the two must cancel (with c p a thin ring rings 1.6% slower)
+        # density and of L (docs/physics.md, "Forces: the exact partners"); the pressure
+        # without the quiet-start factor c, as in planar runs: the stress force has none,
+        # and at a free surface the two must cancel (with c p a thin ring rings 1.6% slow)
         loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
              ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
              ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self.dim, self._use_as,

@@ -187,7 +187,7 @@ def test_perturbed_rod_at_rest_stays_quiet_without_viscosity(geometry, strength,
     (the eta-form pressure force, not the partner of the ring density) and 2.8e5 times
     with it (also the stress integrated with the predicted velocity, which drifts off the
     configuration: test_stress_drift.py); now none exceeds its start (docs/physics.md,
-    "Cylindrical forces"; docs/solid.md section 2)."""
+    "Forces: the exact partners"; docs/solid.md section 2)."""
     mat = '{eos: {name: linear, rho0: "8960 kg/m^3", bulk_modulus: "139 GPa"}'
     if strength == "elastic":
         mat += ', strength: {name: elastic_plastic, G: "46 GPa", Y0: "100 GPa"}'
