@@ -211,9 +211,8 @@ def extend_packed_matrix(arr, src, sign, dim):
 
 
 @njit_parallel
-def vsp_remap(offsets, keys, n_real, old_key, old_s, old_r, old_ep, old_d, old_rate, old_rate_p,
-              contact, kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, new_rate_p, slot_of,
-              jslot):
+def vsp_remap(offsets, keys, n_real, old_key, old_s, old_ep, old_d, old_rate, old_rate_p, contact,
+              kmax, new_key, new_s, new_ep, new_d, new_rate, new_rate_p, slot_of, jslot):
     """Sort each row's new keys and carry over the whole state of persisting pairs. New
     pairs are marked (eps_p = -1; damage 1 for contact pairs, else -1) for
     ``vsp_init_new``."""
@@ -238,7 +237,6 @@ def vsp_remap(offsets, keys, n_real, old_key, old_s, old_r, old_ep, old_d, old_r
             if q < kold and old_key[i, q] == key:
                 for c in range(nc):
                     new_s[i, s, c] = old_s[i, q, c]
-                    new_r[i, s, c] = old_r[i, q, c]
                 new_ep[i, s] = old_ep[i, q]
                 new_d[i, s] = old_d[i, q]
                 new_rate[i, s] = old_rate[i, q]
@@ -309,6 +307,18 @@ def vsp_predict(lo, hi, dt, nbrs, jslot, key, s0, r0, ep, dmg, rate_prev, rho, p
                     s_pred[i, s, c] *= f
 
 
+@njit
+def _separation_and_approach(x, v, i, j, dim):
+    """(|x_i - x_j|^2, (v_i - v_j) . (x_i - x_j)) of a pair."""
+    r2 = 0.0
+    vr = 0.0
+    for d in range(dim):
+        dx = x[i, d] - x[j, d]
+        r2 += dx * dx
+        vr += (v[i, d] - v[j, d]) * dx
+    return r2, vr
+
+
 @njit_parallel
 def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_real, dim,
                      bond_stretch, r_out, rate_out):
@@ -324,12 +334,7 @@ def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_
         for k in range(offsets[i], offsets[i + 1]):
             j = nbrs[k]
             s = slot_of[k]
-            r2 = 0.0
-            vr = 0.0
-            for d in range(dim):
-                dx = x[i, d] - x[j, d]
-                r2 += dx * dx
-                vr += (v[i, d] - v[j, d]) * dx
+            r2, vr = _separation_and_approach(x, v, i, j, dim)
             g = 0.5 * (gsh[i] + gsh[j])
             if r2 == 0.0 or dmg[i, s] >= 1.0 or g <= 0.0:
                 for c in range(r_out.shape[2]):
@@ -390,12 +395,7 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
         for k in range(offsets[i], offsets[i + 1]):
             j = nbrs[k]
             s = slot_of[k]
-            r2 = 0.0
-            vr = 0.0
-            for d in range(dim):
-                dx = x[i, d] - x[j, d]
-                r2 += dx * dx
-                vr += (v[i, d] - v[j, d]) * dx
+            r2, vr = _separation_and_approach(x, v, i, j, dim)
             if r2 == 0.0:
                 continue
             r = math.sqrt(r2)
@@ -669,7 +669,6 @@ class VSPSolidStage(SolidStageBase):
         kmax = int(counts.max()) if n else 0
         new_key = np.empty((n, kmax), dtype=np.int64)
         new_s = np.zeros((n, kmax, nc))
-        new_r = np.zeros((n, kmax, nc))
         new_ep = np.zeros((n, kmax))
         new_d = np.zeros((n, kmax))
         new_rate = np.zeros((n, kmax))
@@ -680,13 +679,12 @@ class VSPSolidStage(SolidStageBase):
         if old_key.shape[1] == 0:
             old_key = np.full((n, 1), MAXKEY, dtype=np.int64)
             old_s = np.zeros((n, 1, nc))
-            old_r = np.zeros((n, 1, nc))
             old_ep = np.zeros((n, 1))
             old_d = np.zeros((n, 1))
             old_rate = np.zeros((n, 1))
             old_rate_p = np.zeros((n, 1))
         else:
-            old_s, old_r, old_ep, old_d = x["vsp_S"], x["vsp_dS"], x["vsp_eps_p"], x["vsp_damage"]
+            old_s, old_ep, old_d = x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"]
             old_rate = x["vsp_rate"]
             old_rate_p = x.get("vsp_rate_p")
             if old_rate_p is None or old_rate_p.shape != old_key.shape:  # older snapshot
@@ -695,8 +693,8 @@ class VSPSolidStage(SolidStageBase):
         init_ep = ctx.ext(x["eps_p"])
         init_d = ctx.ext(x["damage"])
         frac_limit = float(opts.fractured_fraction)
-        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_r, old_ep, old_d, old_rate, old_rate_p,
-                  contact, kmax, new_key, new_s, new_r, new_ep, new_d, new_rate, new_rate_p,
+        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_ep, old_d, old_rate, old_rate_p,
+                  contact, kmax, new_key, new_s, new_ep, new_d, new_rate, new_rate_p,
                   slot_of, jslot)
         vsp_init_new(n, kmax, nl.offsets, nbrs, jslot, new_key, init_s, init_ep, init_d,
                      frac_limit, new_s, new_ep, new_d)
