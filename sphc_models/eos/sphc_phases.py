@@ -16,8 +16,9 @@ that pin it, in docs/materials.md ("The SPHC equation of state"). In short:
     melt, above it the Steinberg-Guinan melt law shifted to pass through that point
     (finding 5: a constant 1-bar T_m applied in the shocked state is wrong);
   - vaporisation at ``T_vap(rho)``: the 1-bar boiling point for densities below the 1-bar
-    boiling-liquid density rho_b, rising as T_b (1 - x_b)/(1 - x) towards rho0 and never
-    reached at rho >= rho0 (compressed, shocked matter stays condensed);
+    boiling-liquid density rho_b, above it the gate T_b + K (x - x_b)/(1 - x), K such that
+    the gate is no stiffer at its foot than the boiling liquid; never reached at
+    rho >= rho0 (compressed, shocked matter stays condensed);
   - dissociation at T_diss (molecular materials only; aluminium skips it);
   - ionisation onset T_low and completion T_high; between them Zbar from the Saha
     equation, above T_high Zbar = z_max; ionisation energy leaves the thermal pool.
@@ -65,12 +66,14 @@ _BIG = 1e300
 (I_RHO0, I_K0, I_S1, I_GB, I_G1, I_KAPPA, I_ALPHA, I_XCAP, I_CV, I_T0, I_PMIN, I_PMINL,
  I_TM1, I_XM1, I_MELT, I_SGTM0, I_SGA, I_SGG, I_SGSHIFT, I_TSM1, I_LF, I_TB, I_XB, I_LV,
  I_RM, I_MOL, I_NUMOL, I_CVMOL, I_TDISS, I_EDISS, I_TLOW, I_THIGH, I_ZMAX, I_NKG, I_EG0,
- I_WMIN, I_TFLOOR, I_EIONMAX, I_EAT0, I_U0, I_DU, I_C0, N_PAR) = range(43)
+ I_WMIN, I_TFLOOR, I_EIONMAX, I_EAT0, I_U0, I_DU, I_C0, I_VGATE, N_PAR) = range(44)
 
 SOLID, LIQUID, MOLECULAR, ATOMIC, IONISING, IONISED = 0, 1, 2, 3, 4, 5
 
-#: T_vap(x) = T_b ((1 - x_b)/(1 - x))^m above the 1-bar boiling-liquid density x_b [A]
-VAP_GATE_EXPONENT = 20.0
+#: the gate above the 1-bar boiling-liquid density x_b [A]:
+#: T_vap(x) = T_b + K (x - x_b) / (1 - x), K set in ``_pack`` so the gate is no stiffer at
+#: its foot than the boiling liquid itself (docs/materials.md, "The gate")
+GATE_STIFFNESS = 1.0
 
 
 # ------------------------------------------------------------------------------------------
@@ -106,12 +109,12 @@ def _vap_T(x, par, tm):
     if x <= xb:
         tv = tb
     else:
-        # liquid side of the coexistence curve: nearly vertical in (rho, T), because the
-        # liquid's pressure rises by tens of GPa per unit rho/rho0 above x_b
-        r = (1.0 - xb) / (1.0 - x)
-        if r > 1e15:  # (compressed far past x_b: never vaporises)
+        # liquid denser than the boiling liquid vaporises only when hotter; the gate rises
+        # from T_b with the slope set in _pack and never reaches rho0 (compressed matter
+        # stays condensed)
+        tv = tb + par[I_VGATE] * (x - xb) / (1.0 - x)
+        if tv > 1e12:  # (so close to rho0 that it never vaporises)
             return _BIG
-        tv = tb * r ** VAP_GATE_EXPONENT
     if tv < 1.001 * tm:
         tv = 1.001 * tm
     return tv
@@ -550,6 +553,15 @@ class SPHCPhaseEOS(EquationOfState):
                 raise ValueError("no 1-bar liquid state at T_vap in this EOS; give rho_boil")
         par[I_XB] = x_b
         es_b, ts_b = (v[0] for v in self.ref.isentrope(x_b))
+        # the gate's slope at its foot: the liquid end of the vaporisation plateau carries
+        # the liquid's thermal pressure, which rises along the gate at Gamma rho cv dT_vap/drho;
+        # that is set equal to c^2 of the boiling liquid (times GATE_STIFFNESS)
+        ref = self.ref
+        _p, c2_b = mg_pressure(x_b, x_b * q.rho0, es_b + q.cv * (q.T_vap - ts_b), q.rho0,
+                               ref.k0, q.s1, q.gamma_gruen, q.gamma1, ref.kappa, ref.alpha_c,
+                               ref.x_cap, ref.u0, ref.du, ref.e_tab, ref.de_tab)
+        g_b = gamma_of(x_b, q.gamma_gruen, q.gamma1, ref.kappa)[0]
+        par[I_VGATE] = GATE_STIFFNESS * (1.0 - x_b) * c2_b / (g_b * x_b * q.cv)
         e_liq_b = es_b + q.L_fusion + q.cv * (q.T_vap - ts_b)
         rho_b = x_b * q.rho0
         seg = _gas_seg_of(q.T_vap, par)
