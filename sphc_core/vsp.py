@@ -79,9 +79,31 @@ from .stages import EvalContext
 # ``return_fn`` is the shared radial return ``sphc_core.solid.plastic_return`` compiled
 # for the model's flow function (``return_function``).
 kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = return_fn = None
+# ``space_dim`` returns the run's dimension (``DIM_CONSTANTS``): bound as a plugin it is a
+# compile-time constant, so the loops over dimensions and components unroll (loops with a
+# run-time dim bound ran the pair passes ~2x slower)
+space_dim = None
 
 MAXKEY = np.int64(2**62)
 KEY_MULT = 128
+
+
+@njit
+def _dim_1():
+    return 1
+
+
+@njit
+def _dim_2():
+    return 2
+
+
+@njit
+def _dim_3():
+    return 3
+
+
+DIM_CONSTANTS = {1: _dim_1, 2: _dim_2, 3: _dim_3}
 
 
 def isotropic_correction(dim: int) -> np.ndarray:
@@ -99,7 +121,7 @@ def isotropic_correction(dim: int) -> np.ndarray:
     return out
 
 
-def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, dim, iso, det_iso, tr_iso,
+def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso,
                        kinv_out):
     """Per particle the inverse of K_i = sum_j (m_j/rho_i) (-r dW/dr) u(n) (x) c(n), the
     map from a stress-point deviator to the stress its central pair forces represent
@@ -109,6 +131,7 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, dim, iso, det_iso, t
     scaled to the trace of the isotropic moment ``tr_iso``: the map corrects the shape of
     the neighbourhood, not a missing half of it at a free surface (there the pair forces
     keep the one-sided deficiency of the pressure term, as in standard SPH)."""
+    dim = space_dim()
     nc = iso.shape[0]
     for i in prange(n_real):
         km = np.zeros((nc, nc))
@@ -281,10 +304,11 @@ def _pair_mean_state(i, j, rho, p, T, phase):
 
 
 def vsp_predict(lo, hi, dt, nbrs, jslot, key, s0, r0, ep, dmg, rate_prev, rho, p, T, phase,
-                dim, coeffs, s_pred):
+                coeffs, s_pred):
     """S_pred = S + dt dS/dt (this step's rates ``r0``), capped at the flow stress (no
     history change) and zero for broken or fluid stress points: the stress the forces
     see."""
+    dim = space_dim()
     nc = s0.shape[2]
     kmax = s0.shape[1]
     for i in prange(lo, hi):
@@ -319,13 +343,13 @@ def _separation_and_approach(x, v, i, j, dim):
     return r2, vr
 
 
-@njit_parallel
-def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_real, dim,
+def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_real,
                      bond_stretch, r_out, rate_out):
     """The stress points' Jaumann rates dS/dt at the stress S_n (``s_cur``) and their
     equivalent strain rates, from the pair mean of the particles' velocity gradients ``lg``
     (with ``bond_stretch``, its normal component replaced by the bond's own stretch rate)
     and the pair mean of the out-of-plane rates ``dout``. Zero for a broken point."""
+    dim = space_dim()
     for i in prange(n_real):
         lbar = np.zeros((3, 3))
         sm = np.empty((3, 3))
@@ -366,7 +390,7 @@ def vsp_stress_rates(x, v, lg, gsh, dout, offsets, nbrs, slot_of, s_cur, dmg, n_
 
 
 def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_of,
-              s_pred, dmg, n_real, visc_coeffs, dim, use_as, as_exp, q0, shear_corr,
+              s_pred, dmg, n_real, visc_coeffs, use_as, as_exp, q0, shear_corr,
               a_out, dedt_out, mu_max_out):
     """Momentum and energy with central stress-point forces.
 
@@ -384,6 +408,7 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
     Cylindrical runs: the i terms take the weight w and the j terms w' of
     ``sph.ring_pair_weights`` in place of m_j and Pi their mean (as in
     ``solid.tensor_rates``; the hoop force is added by the caller)."""
+    dim = space_dim()
     nc = s_pred.shape[2]
     for i in prange(n_real):
         shat = np.zeros(nc)
@@ -461,7 +486,7 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
 
 
 def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, rate,
-               rate_p, plastic_rate, rho, p, T, phase, dim, coeffs,
+               rate_p, plastic_rate, rho, p, T, phase, coeffs,
                frac_stress, frac_limit, hoop, s_mean, ep_mean, d_mean, rate_mean, rate_p_mean,
                wp, code_out):
     """The stress points' drift S + dt dS/dt (rates ``r1`` of this step), radial return
@@ -471,6 +496,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, ra
     cylindrical runs, also the hoop stress -p + S_tt, S_tt = -(S_rr + S_zz): the stress
     the tensor formulation's largest principal stress includes), and the particle means
     (kernel-weighted over the particle's own, non-contact stress points)."""
+    dim = space_dim()
     nc = s.shape[2]
     kmax = s.shape[1]
     for i in prange(lo, hi):
@@ -570,10 +596,11 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, ra
             code_out[i] = 0
 
 
-def vsp_particle_mean(n_real, x, h, nbrs, jslot, key, contact_e, s_pt, dim, out):
+def vsp_particle_mean(n_real, x, h, nbrs, jslot, key, contact_e, s_pt, out):
     """Per particle the kernel-weighted mean of its own (non-contact) stress points'
     deviators ``s_pt``, with the weights of ``vsp_return``'s particle means (broken points
     count with S = 0); 0 for a particle with contact points only."""
+    dim = space_dim()
     nc = s_pt.shape[2]
     kmax = s_pt.shape[1]
     for i in prange(n_real):
@@ -729,9 +756,9 @@ class VSPSolidStage(SolidStageBase):
         self._dout = ctx.ext(d_out)
         r1 = np.zeros_like(new_s)
         rate1 = np.zeros(new_s.shape[:2])
-        vsp_stress_rates(
+        specialize(vsp_stress_rates, parallel=True, space_dim=DIM_CONSTANTS[dim])(
             ctx.xe, ctx.v_drift, self._lg, self._gsh, self._dout, nl.offsets, nbrs, slot_of,
-            new_s, new_d, n, dim, bool(opts.vsp_bond_stretch), r1, rate1)
+            new_s, new_d, n, bool(opts.vsp_bond_stretch), r1, rate1)
         s_pred = np.zeros_like(new_s)
         rho_e, p_e, t_e, ph_e = ctx.ext(st.rho), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
         for sl, model in self.material_ranges(sim):
@@ -742,9 +769,9 @@ class VSPSolidStage(SolidStageBase):
                 coeffs = np.array([0.0, 0.0])
             # the cap takes the rate the flow stress takes: total, or the last plastic rate
             rate_cap = new_rate_p if self.plastic_rate(model) else rate1
-            specialize(vsp_predict, parallel=True, flow_fn=flow)(
+            specialize(vsp_predict, parallel=True, flow_fn=flow, space_dim=DIM_CONSTANTS[dim])(
                 sl.start, sl.stop, float(ctx.dt), nbrs, jslot, new_key, new_s, r1, new_ep,
-                new_d, rate_cap, rho_e, p_e, t_e, ph_e, dim, coeffs, s_pred)
+                new_d, rate_cap, rho_e, p_e, t_e, ph_e, coeffs, s_pred)
         self._s_pred = s_pred
         self._r1 = r1
         self._rate1 = rate1
@@ -760,8 +787,9 @@ class VSPSolidStage(SolidStageBase):
             # the forces see (its own stress points, kernel-weighted as x["S"])
             s_bar = np.zeros((n, nc))
             w_fn, _ = sim.models.kernel.functions()
-            specialize(vsp_particle_mean, parallel=True, kernel_w=w_fn)(
-                n, ctx.xe, ctx.ext(st.h), nbrs, jslot, new_key, contact, s_pred, dim, s_bar)
+            specialize(vsp_particle_mean, parallel=True, kernel_w=w_fn,
+                       space_dim=DIM_CONSTANTS[dim])(
+                n, ctx.xe, ctx.ext(st.h), nbrs, jslot, new_key, contact, s_pred, s_bar)
             self._s_tt = -(s_bar[:, 0] + s_bar[:, 1])
         self._rm = extend_tensor(rm, src, sign)
         mode = opts.vsp_shear_correction
@@ -769,8 +797,9 @@ class VSPSolidStage(SolidStageBase):
         if mode == "lattice":
             kiso = iso_moment(dim)
             kinv = np.zeros((n, nc, nc))
-            specialize(vsp_moment_inverse, parallel=True, kernel_dwdr=dw)(
-                ctx.xe, ext_m, ctx.ext(st.rho), ctx.ext(st.h), nl.offsets, nbrs, n, dim, iso,
+            specialize(vsp_moment_inverse, parallel=True, kernel_dwdr=dw,
+                       space_dim=DIM_CONSTANTS[dim])(
+                ctx.xe, ext_m, ctx.ext(st.rho), ctx.ext(st.h), nl.offsets, nbrs, n, iso,
                 float(np.linalg.det(kiso)), float(np.trace(kiso)), kinv)
             self._kinv = extend_packed_matrix(kinv, src, sign, dim)
         else:
@@ -788,11 +817,11 @@ class VSPSolidStage(SolidStageBase):
         mu_max = np.zeros(n)
         r1, rate = self._r1, self._rate1
         loop = specialize(vsp_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
-                          visc_pi=visc.pair_function())
+                          visc_pi=visc.pair_function(), space_dim=DIM_CONSTANTS[self.dim])
         loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
              ctx.ext(st.p), ctx.ext(st.cs), self._rm, self._kinv, ctx.nl.offsets,
              ctx.nl.indices, self._slot_of, self._s_pred, x["vsp_damage"], n,
-             visc.coefficients(), self.dim, self._use_as,
+             visc.coefficients(), self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
              self.opts.vsp_shear_correction != "none", st.a, st.dedt, mu_max)
         if self._cyl:
@@ -831,12 +860,11 @@ class VSPSolidStage(SolidStageBase):
             if model is None:
                 coeffs = np.array([0.0, 0.0])
             specialize(vsp_return, parallel=True, kernel_w=w, shear_fn=shear, fail_fn=fail,
-                       return_fn=return_function(flow))(
+                       return_fn=return_function(flow), space_dim=DIM_CONSTANTS[self.dim])(
                        sl.start, sl.stop, float(dt), self._xe, h_e, self._nbrs, self._jslot,
                        x["vsp_key"], self._contact_e, x["vsp_S"], x["vsp_dS"],
                        x["vsp_eps_p"], x["vsp_damage"], x["vsp_rate"], x["vsp_rate_p"],
-                       self.plastic_rate(model), rho_e, p_e, t_e, ph_e,
-                       self.dim, coeffs, fstress,
+                       self.plastic_rate(model), rho_e, p_e, t_e, ph_e, coeffs, fstress,
                        float(self.opts.fractured_fraction), self._cyl, x["S"], x["eps_p"],
                        x["damage"],
                        x["eps_rate"], x["eps_rate_p"], x["plastic_work"], x["state_code"])
