@@ -132,7 +132,7 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso
     the neighbourhood, not a missing half of it at a free surface (there the pair forces
     keep the one-sided deficiency of the pressure term, as in standard SPH)."""
     dim = space_dim()
-    nc = iso.shape[0]
+    nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     for i in prange(n_real):
         km = np.zeros((nc, nc))
         u = np.zeros(nc)
@@ -234,6 +234,44 @@ def extend_packed_matrix(arr, src, sign, dim):
 
 
 @njit_parallel
+def vsp_pair_keys(offsets, nbrs, n_real, src_e, image_code, body, material, weld, keys_out,
+                  contact_out):
+    """Per neighbour-list entry its stress point's key (``KEY_MULT`` * source + the ghost's
+    image code) and whether it is a contact point (another material, or with ``weld``
+    False another body)."""
+    for i in prange(n_real):
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbrs[k]
+            js = src_e[j]
+            image = image_code[j - n_real] if j >= n_real else 0
+            keys_out[k] = js * KEY_MULT + image
+            contact_out[k] = material[js] != material[i] or (not weld and body[js] != body[i])
+
+
+@njit
+def vsp_rows_match(offsets, keys, n_real, slot_of, key_rows):
+    """True when every row of ``key_rows`` holds its neighbours' keys sorted, at the
+    slots ``slot_of``, then padding: what ``vsp_remap`` would build from these keys."""
+    kmax = key_rows.shape[1]
+    for i in range(n_real):
+        lo = offsets[i]
+        cnt = offsets[i + 1] - lo
+        if cnt > kmax:
+            return False
+        for s in range(kmax):
+            if s < cnt:
+                if s > 0 and key_rows[i, s] <= key_rows[i, s - 1]:
+                    return False
+            elif key_rows[i, s] != MAXKEY:
+                return False
+        for k in range(lo, lo + cnt):
+            s = slot_of[k]
+            if s < 0 or s >= cnt or key_rows[i, s] != keys[k]:
+                return False
+    return True
+
+
+@njit_parallel
 def vsp_remap(offsets, keys, n_real, old_key, old_s, old_ep, old_d, old_rate, old_rate_p, contact,
               kmax, new_key, new_s, new_ep, new_d, new_rate, new_rate_p, slot_of, jslot):
     """Sort each row's new keys and carry over the whole state of persisting pairs. New
@@ -309,7 +347,7 @@ def vsp_predict(lo, hi, dt, nbrs, jslot, key, s0, r0, ep, dmg, rate_prev, rho, p
     history change) and zero for broken or fluid stress points: the stress the forces
     see."""
     dim = space_dim()
-    nc = s0.shape[2]
+    nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     kmax = s0.shape[1]
     for i in prange(lo, hi):
         for s in range(kmax):
@@ -409,7 +447,7 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
     ``sph.ring_pair_weights`` in place of m_j and Pi their mean (as in
     ``solid.tensor_rates``; the hoop force is added by the caller)."""
     dim = space_dim()
-    nc = s_pred.shape[2]
+    nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     for i in prange(n_real):
         shat = np.zeros(nc)
         acc = np.zeros(3)
@@ -497,7 +535,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, ra
     the tensor formulation's largest principal stress includes), and the particle means
     (kernel-weighted over the particle's own, non-contact stress points)."""
     dim = space_dim()
-    nc = s.shape[2]
+    nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     kmax = s.shape[1]
     for i in prange(lo, hi):
         wsum = 0.0
@@ -601,7 +639,7 @@ def vsp_particle_mean(n_real, x, h, nbrs, jslot, key, contact_e, s_pt, out):
     deviators ``s_pt``, with the weights of ``vsp_return``'s particle means (broken points
     count with S = 0); 0 for a particle with contact points only."""
     dim = space_dim()
-    nc = s_pt.shape[2]
+    nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     kmax = s_pt.shape[1]
     for i in prange(n_real):
         wsum = 0.0
@@ -653,6 +691,8 @@ class VSPSolidStage(SolidStageBase):
             "vsp_rate": ("1/s", "stress-point equivalent strain rate"),
             "vsp_rate_p": ("1/s", "stress-point equivalent plastic strain rate of the last step"),
         }
+        self._offsets = self._slot_of = self._jslot = None  # the last remap's rows
+        self._s_pred = None
 
     def setup(self, sim):
         st = sim.state
@@ -677,58 +717,23 @@ class VSPSolidStage(SolidStageBase):
         src = ctx.src
         sign, code = ghost_images(sim, ctx.xe, src)
         nbrs = nl.indices
-        ntot = nl.offsets[n]
-        jj = nbrs[:ntot].astype(np.int64)
-        srcj = jj if src is None else src[jj]
-        img = np.zeros(ntot, dtype=np.int64)
-        gh = jj >= n
-        if gh.any():
-            img[gh] = code[jj[gh] - n]
-        keys = srcj * KEY_MULT + img
-        row = np.repeat(np.arange(n), np.diff(nl.offsets[: n + 1]))
-        body_e = ctx.ext(st.body)
-        mat_e = ctx.ext(st.material)
-        if opts.weld_bodies:
-            contact = mat_e[jj] != st.material[row]
-        else:
-            contact = (body_e[jj] != st.body[row]) | (mat_e[jj] != st.material[row])
-        counts = np.diff(nl.offsets[: n + 1])
-        kmax = int(counts.max()) if n else 0
-        new_key = np.empty((n, kmax), dtype=np.int64)
-        new_s = np.zeros((n, kmax, nc))
-        new_ep = np.zeros((n, kmax))
-        new_d = np.zeros((n, kmax))
-        new_rate = np.zeros((n, kmax))
-        new_rate_p = np.zeros((n, kmax))
-        slot_of = np.full(ntot, -1, dtype=np.int64)
-        jslot = np.zeros((n, kmax), dtype=np.int64)
-        old_key = x["vsp_key"]
-        if old_key.shape[1] == 0:
-            old_key = np.full((n, 1), MAXKEY, dtype=np.int64)
-            old_s = np.zeros((n, 1, nc))
-            old_ep = np.zeros((n, 1))
-            old_d = np.zeros((n, 1))
-            old_rate = np.zeros((n, 1))
-            old_rate_p = np.zeros((n, 1))
-        else:
-            old_s, old_ep, old_d = x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"]
-            old_rate = x["vsp_rate"]
-            old_rate_p = x.get("vsp_rate_p")
-            if old_rate_p is None or old_rate_p.shape != old_key.shape:  # older snapshot
-                old_rate_p = np.zeros(old_key.shape)
-        init_s = extend_packed(x["S"], src, sign, dim)
-        init_ep = ctx.ext(x["eps_p"])
-        init_d = ctx.ext(x["damage"])
         frac_limit = float(opts.fractured_fraction)
-        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_ep, old_d, old_rate, old_rate_p,
-                  contact, kmax, new_key, new_s, new_ep, new_d, new_rate, new_rate_p,
-                  slot_of, jslot)
-        vsp_init_new(n, kmax, nl.offsets, nbrs, jslot, new_key, init_s, init_ep, init_d,
-                     frac_limit, new_s, new_ep, new_d)
+        offsets = nl.offsets[: n + 1]
+        keys = np.empty(offsets[n], dtype=np.int64)
+        contact = np.empty(offsets[n], dtype=np.bool_)
+        vsp_pair_keys(offsets, nbrs, n, np.arange(ctx.xe.shape[0]) if src is None else src,
+                      code, st.body, st.material, bool(opts.weld_bodies), keys, contact)
+        same_rows = self._rows_match(offsets, keys, x["vsp_key"])
+        if same_rows:
+            # every stress point persists in its slot (all vsp_remap would do): the rows,
+            # and the last step's rate arrays as buffers, are reused in place
+            jslot, slot_of = self._jslot, self._slot_of
+        else:
+            jslot, slot_of = self._remap(sim, ctx, sign, keys, contact, frac_limit)
+            self._offsets = offsets.copy()
+        new_key, new_s, new_ep, new_d = x["vsp_key"], x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"]
+        new_rate_p = x["vsp_rate_p"]
         self._contact_e = contact
-        x["vsp_key"], x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"] = new_key, new_s, new_ep, new_d
-        x["vsp_rate"] = new_rate
-        x["vsp_rate_p"] = new_rate_p
         # particle velocity gradients, shear moduli, artificial stress
         ext_m = ctx.ext(sim.density_mass())
         # the stress points drift with the half-step velocity at the new positions, as x
@@ -754,12 +759,18 @@ class VSPSolidStage(SolidStageBase):
         self._gsh = ctx.ext(g)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._dout = ctx.ext(d_out)
-        r1 = np.zeros_like(new_s)
-        rate1 = np.zeros(new_s.shape[:2])
+        # every live slot is written below; the padding keeps its zeros
+        r1, rate1 = x.get("vsp_dS"), x.get("vsp_rate")
+        if not same_rows or r1 is None or r1.shape != new_s.shape:
+            r1 = np.zeros_like(new_s)
+        if not same_rows or rate1 is None or rate1.shape != new_ep.shape:
+            rate1 = np.zeros(new_s.shape[:2])
         specialize(vsp_stress_rates, parallel=True, space_dim=DIM_CONSTANTS[dim])(
             ctx.xe, ctx.v_drift, self._lg, self._gsh, self._dout, nl.offsets, nbrs, slot_of,
             new_s, new_d, n, bool(opts.vsp_bond_stretch), r1, rate1)
-        s_pred = np.zeros_like(new_s)
+        s_pred = self._s_pred  # only live slots are read
+        if s_pred is None or s_pred.shape != new_s.shape:
+            s_pred = np.zeros_like(new_s)
         rho_e, p_e, t_e, ph_e = ctx.ext(st.rho), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
@@ -807,6 +818,59 @@ class VSPSolidStage(SolidStageBase):
         self._xe = ctx.xe
         self._src = src
         self._nbrs = nbrs
+
+    def _rows_match(self, offsets, keys, key_rows) -> bool:
+        """True when the stress-point rows ``key_rows`` are exactly those the neighbour
+        list (``offsets``, ``keys``) gives, laid out by the last remap's slots."""
+        return (self._slot_of is not None and np.array_equal(self._offsets, offsets)
+                and vsp_rows_match(offsets, keys, offsets.shape[0] - 1, self._slot_of,
+                                   key_rows))
+
+    def _remap(self, sim, ctx, sign, keys, contact, frac_limit):
+        """New stress-point rows for a changed neighbour list (into ``state.extra``):
+        persisting pairs keep their state, new ones start from the particle means.
+        Returns (jslot, slot_of)."""
+        st = sim.state
+        x = st.extra
+        n, dim, nc = st.n, self.dim, self.nc
+        nl, src = ctx.nl, ctx.src
+        ntot = nl.offsets[n]
+        counts = np.diff(nl.offsets[: n + 1])
+        kmax = int(counts.max()) if n else 0
+        new_key = np.empty((n, kmax), dtype=np.int64)
+        new_s = np.zeros((n, kmax, nc))
+        new_ep = np.zeros((n, kmax))
+        new_d = np.zeros((n, kmax))
+        new_rate = np.zeros((n, kmax))
+        new_rate_p = np.zeros((n, kmax))
+        slot_of = np.full(ntot, -1, dtype=np.int64)
+        jslot = np.zeros((n, kmax), dtype=np.int64)
+        old_key = x["vsp_key"]
+        if old_key.shape[1] == 0:
+            old_key = np.full((n, 1), MAXKEY, dtype=np.int64)
+            old_s = np.zeros((n, 1, nc))
+            old_ep = np.zeros((n, 1))
+            old_d = np.zeros((n, 1))
+            old_rate = np.zeros((n, 1))
+            old_rate_p = np.zeros((n, 1))
+        else:
+            old_s, old_ep, old_d = x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"]
+            old_rate = x["vsp_rate"]
+            old_rate_p = x.get("vsp_rate_p")
+            if old_rate_p is None or old_rate_p.shape != old_key.shape:  # older snapshot
+                old_rate_p = np.zeros(old_key.shape)
+        init_s = extend_packed(x["S"], src, sign, dim)
+        init_ep = ctx.ext(x["eps_p"])
+        init_d = ctx.ext(x["damage"])
+        vsp_remap(nl.offsets, keys, n, old_key, old_s, old_ep, old_d, old_rate, old_rate_p,
+                  contact, kmax, new_key, new_s, new_ep, new_d, new_rate, new_rate_p,
+                  slot_of, jslot)
+        vsp_init_new(n, kmax, nl.offsets, nl.indices, jslot, new_key, init_s, init_ep, init_d,
+                     frac_limit, new_s, new_ep, new_d)
+        x["vsp_key"], x["vsp_S"], x["vsp_eps_p"], x["vsp_damage"] = new_key, new_s, new_ep, new_d
+        x["vsp_rate"] = new_rate
+        x["vsp_rate_p"] = new_rate_p
+        return jslot, slot_of
 
     def rates(self, sim, ctx: EvalContext) -> bool:
         st = sim.state
