@@ -479,3 +479,26 @@ def test_check18_sound_speed_of_ionising_vapour(mats):
     _p, cs, _t, phase = evaluate(eos, rho, e)
     assert (phase == 4).all()
     assert cs ** 2 == pytest.approx(fd_sound_speed2(eos, rho, e), rel=1e-3)
+
+
+# ------------------------------------------------------------------------- the gate
+@pytest.mark.parametrize("name", ["2024-T81", "6061-T6", "2219-T87", "Al"])
+def test_gate_no_stiffer_than_the_liquid(name):
+    """Above the 1-bar boiling-liquid density rho_b the vaporisation temperature rises (the
+    gate), and the liquid end of the plateau carries the liquid's thermal pressure, so the
+    plateau is stiffer than the liquid beside it. The gate is built so that at its foot it
+    adds about the liquid's own c^2 (c about sqrt(2) times the liquid's): released liquid
+    near rho_b (7 km/s impacts) must not meet a pressure cliff. Here, from rho_b to
+    1.04 rho_b, the largest sound speed on the first 5 MJ/kg of the plateau stays below
+    1.6 times that of the liquid just below the plateau at the same density (measured 1.47-
+    1.49; the steep gate of sessions 1-6, ((1 - x_b)/(1 - x))^20, gave 21-25 times, Al 102)."""
+    eos = sphc_materials.get(name).create_eos("sphc")
+    rho_b = eos.one_bar_boiling_density
+    worst = 0.0
+    for rho in np.linspace(rho_b * (1 + 1e-4), 1.04 * rho_b, 41):
+        e_v1 = eos.plateaus(rho)[1][2]
+        c_liquid = evaluate(eos, np.array([rho]), np.array([e_v1 - 1e3]))[1][0]
+        e = e_v1 + np.linspace(1e3, 5e6, 101)
+        c_plateau = evaluate(eos, np.full(e.shape, rho), e)[1]
+        worst = max(worst, c_plateau.max() / c_liquid)
+    assert worst < 1.6, f"plateau sound speed {worst:.3g} x the liquid's"
