@@ -135,6 +135,7 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso
     nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     for i in prange(n_real):
         km = np.zeros((nc, nc))
+        inv = np.empty((nc, nc))
         u = np.zeros(nc)
         cf = np.zeros(nc)
         for k in range(offsets[i], offsets[i + 1]):
@@ -172,9 +173,15 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso
                     cf[c] = u[c]
                 for c in range(3, 6):
                     cf[c] = 2.0 * u[c]
+            # K = M diag(cf / u) with M symmetric: the upper triangle here, the lower below
             for a in range(nc):
-                for b in range(nc):
-                    km[a, b] += w * u[a] * cf[b]
+                wu = w * u[a]
+                for b in range(a, nc):
+                    km[a, b] += wu * cf[b]
+        for a in range(nc):
+            for b in range(a):
+                # cf / u is 1 for the normal components (index < dim), 2 for the shear ones
+                km[a, b] = km[b, a] * ((1.0 if b < dim else 2.0) / (1.0 if a < dim else 2.0))
         tr = 0.0
         for a in range(nc):
             tr += km[a, a]
@@ -188,9 +195,8 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso
                 kinv_out[i, 0, 0] = 1.0 / km[0, 0]
                 ok = True
         else:
-            det = np.linalg.det(km)
+            det = _gauss_jordan_inverse(km, inv)
             if det > 0.05 * det_iso:
-                inv = np.linalg.inv(km)
                 big = 0.0
                 for a in range(nc):
                     for b in range(nc):
@@ -204,6 +210,44 @@ def vsp_moment_inverse(x, m, rho, h, offsets, nbrs, n_real, iso, det_iso, tr_iso
             for a in range(nc):
                 for b in range(nc):
                     kinv_out[i, a, b] = iso[a, b]
+
+
+@njit
+def _gauss_jordan_inverse(a, inv):
+    """det(a), and a^-1 into ``inv`` (meaningful when det != 0), by Gauss-Jordan
+    elimination with partial pivoting; ``a`` is overwritten. For the small (<= 6 x 6)
+    moment matrices: the LAPACK calls of np.linalg cost more than the pair sums."""
+    n = a.shape[0]
+    for r in range(n):
+        for c in range(n):
+            inv[r, c] = 1.0 if r == c else 0.0
+    det = 1.0
+    for col in range(n):
+        piv = col
+        big = abs(a[col, col])
+        for r in range(col + 1, n):
+            if abs(a[r, col]) > big:
+                big = abs(a[r, col])
+                piv = r
+        if big == 0.0:
+            return 0.0
+        if piv != col:
+            det = -det
+            for c in range(n):
+                a[col, c], a[piv, c] = a[piv, c], a[col, c]
+                inv[col, c], inv[piv, c] = inv[piv, c], inv[col, c]
+        d = a[col, col]
+        det *= d
+        for c in range(n):
+            a[col, c] /= d
+            inv[col, c] /= d
+        for r in range(n):
+            f = a[r, col]
+            if r != col and f != 0.0:
+                for c in range(n):
+                    a[r, c] -= f * a[col, c]
+                    inv[r, c] -= f * inv[col, c]
+    return det
 
 
 def iso_moment(dim: int) -> np.ndarray:
@@ -448,6 +492,9 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
     ``solid.tensor_rates``; the hoop force is added by the caller)."""
     dim = space_dim()
     nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
+    # f = W(r, h) / W(q0 h, h) = W(r / h, 1) / W(q0, 1) (as solid.tensor_rates)
+    inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
+    quartic = as_exp == 4.0
     for i in prange(n_real):
         shat = np.zeros(nc)
         acc = np.zeros(3)
@@ -504,7 +551,12 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
                 rnn_i = 0.0
                 rnn_j = 0.0
                 if use_as:
-                    fn = (kernel_w(r, hij, dim) / kernel_w(q0 * hij, hij, dim)) ** as_exp
+                    fn = kernel_w(r / hij, 1.0, dim) * inv_wq0
+                    if quartic:
+                        fn *= fn
+                        fn *= fn
+                    else:
+                        fn = fn ** as_exp
                     for a in range(dim):
                         for b in range(dim):
                             rnn_i += nv[a] * nv[b] * rm[i, a, b]
@@ -942,11 +994,25 @@ def _shear_pass(lo, hi, rho, T, p, phase, coeffs):
 
 
 @njit
+def _never_tensile_3d(s, p):
+    """True when the 3-D total stress -p I + S (packed S) has no positive principal value
+    by Gershgorin's bound (every row's diagonal plus its off-diagonal magnitudes <= 0)."""
+    a3, a4, a5 = abs(s[3]), abs(s[4]), abs(s[5])
+    return (s[0] - p + a3 + a4 <= 0.0 and s[1] - p + a3 + a5 <= 0.0
+            and s[2] - p + a4 + a5 <= 0.0)
+
+
+@njit_parallel
 def _particle_artificial(n, s_mean, p, rho, phase, dmg, frac_limit, eps, dim, rm):
-    tmp = np.empty((3, 3))
-    for i in range(n):
+    """Per particle the artificial stress of its mean stress (``artificial_stress_tensor``;
+    rm stays 0 where it is). In 3-D the eigen-decomposition is skipped where no principal
+    stress can be tensile (R = 0 there)."""
+    for i in prange(n):
         if phase[i] >= 1 or dmg[i] >= frac_limit:
             continue
+        if dim == 3 and _never_tensile_3d(s_mean[i], p[i]):
+            continue
+        tmp = np.empty((3, 3))
         artificial_stress_tensor(s_mean[i], p[i], rho[i], eps, dim, tmp)
         for a in range(3):
             for b in range(3):
