@@ -337,9 +337,10 @@ def artificial_stress_tensor(s, p, rho, eps, dim, out):
 # ---------------------------------------------------------------------------------------
 
 
-def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_real, dim, correct,
+def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_real, correct,
                                 lg_out, b_out):
-    """Template (``kernel_dwdr`` bound by ``specialize``), scalar accumulators in 2-D.
+    """Template (``kernel_dwdr`` and ``space_dim``, the dimension as a compile-time
+    constant (``vsp.DIM_CONSTANTS``), bound by ``specialize``), scalar accumulators in 2-D.
 
     L_i = [sum_j (w_ij/rho_i) (v_j - v_i) (x) grad_i W_ij] . B_i with the correction
     B_i = [sum_j (w_ij/rho_i) (x_j - x_i) (x) grad_i W_ij]^-1 (exact for linear velocity
@@ -348,6 +349,8 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_rea
     w_ij = m_j, or in cylindrical runs the ring density's weight of j in i
     (``sph.ring_pair_weights`` from ``ma, mb, rinv``), which makes the stress force
     of ``tensor_rates`` the exact partner of this L."""
+    # a constant: the loops over dimensions unroll (run-time bounds ran ~2x slower)
+    dim = space_dim()  # noqa: F821 (bound by specialize)
     for i in prange(n_real):
         if dim != 2:
             gm = np.zeros((3, 3))
@@ -373,14 +376,30 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_rea
                 tr = 0.0
                 for a in range(dim):
                     tr += gm[a, a]
-                if tr > 0.0:
-                    det = gm[0, 0] if dim == 1 else np.linalg.det(gm)
+                if tr > 0.0 and dim == 1:
+                    if gm[0, 0] > 0.05 * tr:
+                        bm[0, 0] = 1.0 / gm[0, 0]
+                elif tr > 0.0:
+                    # symmetrised inverse from the cofactors (np.linalg's det and inv per
+                    # particle cost more than the pair sums): B = (C + C^T) / (2 det G)
+                    c00 = gm[1, 1] * gm[2, 2] - gm[1, 2] * gm[2, 1]
+                    c01 = gm[1, 2] * gm[2, 0] - gm[1, 0] * gm[2, 2]
+                    c02 = gm[1, 0] * gm[2, 1] - gm[1, 1] * gm[2, 0]
+                    det = gm[0, 0] * c00 + gm[0, 1] * c01 + gm[0, 2] * c02
                     if det > 0.05 * (tr / dim) ** dim:
-                        sub = np.ascontiguousarray(gm[:dim, :dim])
-                        inv = np.linalg.inv(sub)
-                        for a in range(dim):
-                            for b in range(dim):
-                                bm[a, b] = 0.5 * (inv[a, b] + inv[b, a])
+                        c10 = gm[0, 2] * gm[2, 1] - gm[0, 1] * gm[2, 2]
+                        c11 = gm[0, 0] * gm[2, 2] - gm[0, 2] * gm[2, 0]
+                        c12 = gm[0, 1] * gm[2, 0] - gm[0, 0] * gm[2, 1]
+                        c20 = gm[0, 1] * gm[1, 2] - gm[0, 2] * gm[1, 1]
+                        c21 = gm[0, 2] * gm[1, 0] - gm[0, 0] * gm[1, 2]
+                        c22 = gm[0, 0] * gm[1, 1] - gm[0, 1] * gm[1, 0]
+                        f = 0.5 / det
+                        bm[0, 0] = 2.0 * f * c00
+                        bm[1, 1] = 2.0 * f * c11
+                        bm[2, 2] = 2.0 * f * c22
+                        bm[0, 1] = bm[1, 0] = f * (c01 + c10)
+                        bm[0, 2] = bm[2, 0] = f * (c02 + c20)
+                        bm[1, 2] = bm[2, 1] = f * (c12 + c21)
             for a in range(3):
                 for b in range(3):
                     acc = 0.0
@@ -891,9 +910,11 @@ class TensorSolidStage(SolidStageBase):
         bm = np.zeros((n, 3, 3))
         # the stress drifts with the half-step velocity at the new positions, as x does
         # (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the configuration
-        specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw)(
+        from .vsp import DIM_CONSTANTS  # (vsp imports this module)
+        specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw,
+                   space_dim=DIM_CONSTANTS[dim])(
             ctx.xe, ctx.v_drift, *sim.pair_masses(ctx.src), ext_rho, ext_h, ctx.nl.offsets,
-            ctx.nl.indices, n, dim, opts.kernel_correction != "none", lg, bm)
+            ctx.nl.indices, n, opts.kernel_correction != "none", lg, bm)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._visc_factor = ctx.ext(self._viscosity_factor(sim, lg, d_out))
         g = np.zeros(n)
