@@ -576,7 +576,7 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
 
 
 def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, rate,
-               rate_p, plastic_rate, rho, p, T, phase, gsh, coeffs,
+               rate_p, plastic_rate, rho, p, T, phase, coeffs,
                frac_stress, frac_limit, hoop, s_mean, ep_mean, d_mean, rate_mean, rate_p_mean,
                wp, code_out):
     """The stress points' drift S + dt dS/dt (rates ``r1`` of this step), radial return
@@ -585,8 +585,7 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, ra
     fracture (bond normal stress -p + n.S.n at the fracture stress; with ``hoop``, in
     cylindrical runs, also the hoop stress -p + S_tt, S_tt = -(S_rr + S_zz): the stress
     the tensor formulation's largest principal stress includes), and the particle means
-    (kernel-weighted over the particle's own, non-contact stress points). ``gsh``: the
-    particles' shear moduli of this step (``_shear_pass``, extended to the ghosts)."""
+    (kernel-weighted over the particle's own, non-contact stress points)."""
     dim = space_dim()
     nc = dim * (dim + 1) // 2  # packed components, a constant as dim is
     kmax = s.shape[1]
@@ -619,9 +618,9 @@ def vsp_return(lo, hi, dt, x, h, nbrs, jslot, key, contact_e, s, r1, ep, dmg, ra
             else:
                 for c in range(nc):
                     s[i, sl, c] += dt * r1[i, sl, c]
-                # both ends solid and, not a contact point, of i's material: gsh is
-                # shear_fn at the same rho, T, p (the EOS runs again after this pass)
-                g = 0.5 * (gsh[i] + gsh[j])
+                # shear_fn again rather than the step's moduli self._gsh: for a constant G
+                # the random read of gsh[j] made this pass ~10% slower
+                g = 0.5 * (shear_fn(rho[i], T[i], p[i], coeffs) + shear_fn(rho[j], T[j], p[j], coeffs))
                 if g <= 0.0:
                     for c in range(nc):
                         s[i, sl, c] = 0.0
@@ -976,18 +975,18 @@ class VSPSolidStage(SolidStageBase):
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
                 continue
-            _, flow, fail, coeffs, fstress = self.model_kernels(model)
+            shear, flow, fail, coeffs, fstress = self.model_kernels(model)
             if model is None:
                 coeffs = np.array([0.0, 0.0])
-            specialize(vsp_return, parallel=True, kernel_w=w, fail_fn=fail,
+            specialize(vsp_return, parallel=True, kernel_w=w, shear_fn=shear, fail_fn=fail,
                        return_fn=return_function(flow), space_dim=DIM_CONSTANTS[self.dim])(
                        sl.start, sl.stop, float(dt), self._xe, h_e, self._nbrs, self._jslot,
                        x["vsp_key"], self._contact_e, x["vsp_S"], x["vsp_dS"],
                        x["vsp_eps_p"], x["vsp_damage"], x["vsp_rate"], x["vsp_rate_p"],
-                       self.plastic_rate(model), rho_e, p_e, t_e, ph_e, self._gsh, coeffs,
-                       fstress, float(self.opts.fractured_fraction), self._cyl, x["S"],
-                       x["eps_p"], x["damage"], x["eps_rate"], x["eps_rate_p"],
-                       x["plastic_work"], x["state_code"])
+                       self.plastic_rate(model), rho_e, p_e, t_e, ph_e, coeffs, fstress,
+                       float(self.opts.fractured_fraction), self._cyl, x["S"], x["eps_p"],
+                       x["damage"],
+                       x["eps_rate"], x["eps_rate_p"], x["plastic_work"], x["state_code"])
 
 
 def _shear_pass(lo, hi, rho, T, p, phase, coeffs):
