@@ -17,6 +17,29 @@ def njit_parallel(func):
 prange = numba.prange
 
 
+# The run's dimension as a compile-time constant: a loop template that calls ``space_dim()``
+# and has it bound by ``sphc_core.specialize`` to one of these sees a literal, so its loops
+# over dimensions and components unroll (with a run-time dim bound the pair passes ran
+# ~2x slower).
+@njit
+def _dim_1():
+    return 1
+
+
+@njit
+def _dim_2():
+    return 2
+
+
+@njit
+def _dim_3():
+    return 3
+
+
+#: ``specialize(template, space_dim=DIM_CONSTANTS[dim])``
+DIM_CONSTANTS = {1: _dim_1, 2: _dim_2, 3: _dim_3}
+
+
 #: below this many particles the parallel loops run on one thread: the fork-join cost of a
 #: parallel region (tens of microseconds, milliseconds on a loaded machine) exceeds the work
 SERIAL_BELOW = 4000

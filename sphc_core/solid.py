@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .errors import ConfigError, PluginError
-from .jit import njit, prange
+from .jit import DIM_CONSTANTS, njit, prange
 from .specialize import specialize
 from .sph import ring_pair_weights
 from .stages import EvalContext, Stage
@@ -340,7 +340,7 @@ def artificial_stress_tensor(s, p, rho, eps, dim, out):
 def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_real, correct,
                                 lg_out, b_out):
     """Template (``kernel_dwdr`` and ``space_dim``, the dimension as a compile-time
-    constant (``vsp.DIM_CONSTANTS``), bound by ``specialize``), scalar accumulators in 2-D.
+    constant (``jit.DIM_CONSTANTS``), bound by ``specialize``), scalar accumulators in 2-D.
 
     L_i = [sum_j (w_ij/rho_i) (v_j - v_i) (x) grad_i W_ij] . B_i with the correction
     B_i = [sum_j (w_ij/rho_i) (x_j - x_i) (x) grad_i W_ij]^-1 (exact for linear velocity
@@ -910,7 +910,6 @@ class TensorSolidStage(SolidStageBase):
         bm = np.zeros((n, 3, 3))
         # the stress drifts with the half-step velocity at the new positions, as x does
         # (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the configuration
-        from .vsp import DIM_CONSTANTS  # (vsp imports this module)
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw,
                    space_dim=DIM_CONSTANTS[dim])(
             ctx.xe, ctx.v_drift, *sim.pair_masses(ctx.src), ext_rho, ext_h, ctx.nl.offsets,

@@ -55,7 +55,7 @@ import math
 
 import numpy as np
 
-from .jit import njit, njit_parallel, prange
+from .jit import DIM_CONSTANTS, njit, njit_parallel, prange
 from .solid import (
     COMPONENT_NAMES,
     COMPONENTS,
@@ -79,31 +79,13 @@ from .stages import EvalContext
 # ``return_fn`` is the shared radial return ``sphc_core.solid.plastic_return`` compiled
 # for the model's flow function (``return_function``).
 kernel_w = kernel_dwdr = visc_pi = shear_fn = flow_fn = fail_fn = return_fn = None
-# ``space_dim`` returns the run's dimension (``DIM_CONSTANTS``): bound as a plugin it is a
-# compile-time constant, so the loops over dimensions and components unroll (loops with a
-# run-time dim bound ran the pair passes ~2x slower)
+# ``space_dim`` returns the run's dimension, bound to one of ``jit.DIM_CONSTANTS``
 space_dim = None
 
 MAXKEY = np.int64(2**62)
 KEY_MULT = 128
 
 
-@njit
-def _dim_1():
-    return 1
-
-
-@njit
-def _dim_2():
-    return 2
-
-
-@njit
-def _dim_3():
-    return 3
-
-
-DIM_CONSTANTS = {1: _dim_1, 2: _dim_2, 3: _dim_3}
 
 
 def isotropic_correction(dim: int) -> np.ndarray:
