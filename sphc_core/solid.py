@@ -293,6 +293,16 @@ def return_function(flow):
 
 
 @njit
+def artificial_stress_weight(f, quartic, exponent):
+    """f^n, the artificial-stress weight of a pair (f = W(r)/W(dp)); the usual n = 4 as two
+    squarings (a general power is slow in the pair loops)."""
+    if quartic:
+        f *= f
+        return f * f
+    return f ** exponent
+
+
+@njit
 def artificial_stress_tensor(s, p, rho, eps, dim, out):
     """Monaghan (2000) / Gray, Monaghan & Swift (2001) artificial stress R (dim x dim into
     ``out``): in the principal frame of the in-plane total stress, R' = -eps sigma' / rho^2
@@ -661,12 +671,8 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
                 mu_max = mu
             fn = 0.0
             if use_as:
-                fn = kernel_w(r / hij, 1.0, dim) * inv_wq0
-                if quartic:
-                    fn *= fn
-                    fn *= fn
-                else:
-                    fn = fn ** as_exp
+                fn = artificial_stress_weight(kernel_w(r / hij, 1.0, dim) * inv_wq0, quartic,
+                                              as_exp)
             wi, wj = ring_pair_weights(ma, mb, rinv[i], j)
             pi_w = 0.5 * (wi + wj) * pi_ij
             iso = (wi * pr_i + wj * p[j] / (rho[j] * rho[j]) + pi_w) * dw_r

@@ -61,6 +61,7 @@ from .solid import (
     COMPONENTS,
     SolidStageBase,
     artificial_stress_tensor,
+    artificial_stress_weight,
     corrected_velocity_gradient,
     deviator_rate,
     extend_packed,
@@ -533,12 +534,8 @@ def vsp_rates(x, v, ma, mb, rinv, h, rho, p, cs, rm, kinv, offsets, nbrs, slot_o
                 rnn_i = 0.0
                 rnn_j = 0.0
                 if use_as:
-                    fn = kernel_w(r / hij, 1.0, dim) * inv_wq0
-                    if quartic:
-                        fn *= fn
-                        fn *= fn
-                    else:
-                        fn = fn ** as_exp
+                    fn = artificial_stress_weight(kernel_w(r / hij, 1.0, dim) * inv_wq0,
+                                                  quartic, as_exp)
                     for a in range(dim):
                         for b in range(dim):
                             rnn_i += nv[a] * nv[b] * rm[i, a, b]
