@@ -1,7 +1,10 @@
 """Boundary ghosts: periodic images and mirror walls.
 
-Ghosts are rebuilt every evaluation from the real particles within the interaction range of
-a boundary. They take part in density and force sums as neighbours but are never updated.
+Ghosts are images of the real particles within the interaction range of a boundary; they
+take part in density and force sums as neighbours but are never updated. The simulation
+keeps the set (a ``GhostPlan``, chosen with the neighbour skin's extra reach) for as long
+as its candidate neighbour lists, and remakes the images from the new positions every
+evaluation.
 """
 
 from __future__ import annotations
@@ -28,56 +31,87 @@ class Ghosts:
         return self.source.shape[0]
 
 
-def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghosts:
-    """Ghosts of the particles within ``reach`` of each boundary (axes in deck order).
+@dataclass(frozen=True)
+class GhostPlan:
+    """Which particles have ghosts, and how each image is made: ``batches`` of (parent
+    rows in the real-plus-earlier-ghosts array, axis, kind, value), kind "mirror" (value:
+    the wall) or "shift" (value: the period). ``apply`` replays the same arithmetic on new
+    positions, so a plan kept for several steps gives bit for bit the ghosts
+    ``make_ghosts`` would give for the same particles."""
+
+    n_real: int
+    batches: tuple
+    source: np.ndarray  # int64 (G,)
+    flip: np.ndarray  # (G, dim), +-1
+
+    @property
+    def n(self) -> int:
+        return self.source.shape[0]
+
+    def apply(self, x: np.ndarray, v: np.ndarray) -> Ghosts:
+        all_x, all_v = [x], [v]
+        for batch in self.batches:
+            cx = np.concatenate(all_x)
+            cv = np.concatenate(all_v)
+            for parents, ax, kind, value in batch:
+                gx = cx[parents].copy()
+                gvel = cv[parents].copy()
+                if kind == "shift":
+                    gx[:, ax] += value
+                else:
+                    gx[:, ax] = 2.0 * value - gx[:, ax]
+                    gvel[:, ax] = -gvel[:, ax]
+                all_x.append(gx)
+                all_v.append(gvel)
+        n = self.n_real
+        return Ghosts(source=self.source, x=np.concatenate(all_x)[n:],
+                      v=np.concatenate(all_v)[n:], flip=self.flip)
+
+
+def plan_ghosts(boundaries, x: np.ndarray, reach: float) -> GhostPlan:
+    """The ghosts of the particles within ``reach`` of each boundary (axes in deck order).
 
     Later boundaries also image the ghosts of earlier ones, so corners of two periodic
     directions are filled."""
-    dim = x.shape[1]
-    src = np.arange(x.shape[0], dtype=np.int64)
-    all_src, all_x, all_v, all_f = [src], [x], [v], [np.ones_like(x)]
+    n, dim = x.shape
+    all_src, all_x, all_f = [np.arange(n, dtype=np.int64)], [x], [np.ones_like(x)]
+    batches = []
     for b in boundaries:
         ax = _AXES[b.axis]
         if ax >= dim:
             continue
         cx = np.concatenate(all_x)
-        cv = np.concatenate(all_v)
         cs = np.concatenate(all_src)
         cf = np.concatenate(all_f)
-        new_s, new_x, new_v, new_f = [], [], [], []
+        batch = []
         if b.kind == "periodic":
             length = b.upper - b.lower
-            for sel, shift in ((cx[:, ax] < b.lower + reach, length),
-                               (cx[:, ax] > b.upper - reach, -length)):
-                gx = cx[sel].copy()
-                gx[:, ax] += shift
-                new_s.append(cs[sel])
-                new_x.append(gx)
-                new_v.append(cv[sel])
-                new_f.append(cf[sel])
+            selections = [(cx[:, ax] < b.lower + reach, "shift", length),
+                          (cx[:, ax] > b.upper - reach, "shift", -length)]
         else:
-            for wall in (b.lower, b.upper):
-                if wall is None:
-                    continue
-                sel = np.abs(cx[:, ax] - wall) < reach
-                gx = cx[sel].copy()
-                gx[:, ax] = 2.0 * wall - gx[:, ax]
-                gvel = cv[sel].copy()
-                gvel[:, ax] = -gvel[:, ax]
-                gf = cf[sel].copy()
+            selections = [(np.abs(cx[:, ax] - wall) < reach, "mirror", wall)
+                          for wall in (b.lower, b.upper) if wall is not None]
+        for sel, kind, value in selections:
+            parents = np.flatnonzero(sel)
+            gx = cx[parents].copy()
+            gf = cf[parents].copy()
+            if kind == "shift":
+                gx[:, ax] += value
+            else:
+                gx[:, ax] = 2.0 * value - gx[:, ax]
                 gf[:, ax] = -gf[:, ax]
-                new_s.append(cs[sel])
-                new_x.append(gx)
-                new_v.append(gvel)
-                new_f.append(gf)
-        all_src += new_s
-        all_x += new_x
-        all_v += new_v
-        all_f += new_f
-    n = x.shape[0]
-    s = np.concatenate(all_src)[n:]
-    return Ghosts(source=s, x=np.concatenate(all_x)[n:], v=np.concatenate(all_v)[n:],
-                  flip=np.concatenate(all_f)[n:])
+            batch.append((parents, ax, kind, value))
+            all_src.append(cs[parents])
+            all_x.append(gx)
+            all_f.append(gf)
+        batches.append(tuple(batch))
+    return GhostPlan(n_real=n, batches=tuple(batches), source=np.concatenate(all_src)[n:],
+                     flip=np.concatenate(all_f)[n:])
+
+
+def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghosts:
+    """Ghosts of the particles within ``reach`` of each boundary (see ``plan_ghosts``)."""
+    return plan_ghosts(boundaries, x, reach).apply(x, v)
 
 
 def apply_periodic_wrap(boundaries, x: np.ndarray) -> None:

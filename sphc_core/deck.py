@@ -184,6 +184,12 @@ class SPHOptions(DeckModel):
     cfl: Dimensionless = Field(0.3, gt=0.0, le=1.0, description="Courant number")
     cfl_force: Dimensionless = Field(0.25, gt=0.0, le=1.0, description="acceleration limit factor")
     max_dt_growth: Dimensionless = Field(1.1, ge=1.0, le=2.0, description="dt may grow this much a step")
+    neighbour_skin: Dimensionless = Field(
+        0.3, ge=0.0, le=1.0,
+        description="the neighbour search finds candidates within (1 + skin) times the kernel "
+                    "support and is run again only when a particle may have moved out of them; "
+                    "the exact lists are filtered from them every step, so results do not "
+                    "depend on it (speed only; 0: search every step)")
     h_min: Dimensionless = Field(
         0.0, ge=0.0, le=1.0,
         description="floor on h as a fraction of each particle's initial h (0: none), as LS-DYNA's "

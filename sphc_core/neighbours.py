@@ -1,4 +1,7 @@
-"""Exact neighbour search for particles of varying smoothing length, rebuilt every step.
+"""Exact neighbour search for particles of varying smoothing length.
+
+``find_neighbours`` searches from scratch; ``SkinNeighbourSearch`` (what the simulation
+uses) keeps candidate lists with a skin and filters them to the same exact lists every step.
 
 Pair criterion (symmetric in i and j): particle j != i is a neighbour of particle i iff
 
@@ -55,6 +58,7 @@ __all__ = [
     "DEFAULT_LEAF_SIZE",
     "PARALLEL_MIN_PARTICLES",
     "NeighbourList",
+    "SkinNeighbourSearch",
     "brute_force_neighbours",
     "find_neighbours",
 ]
@@ -707,6 +711,167 @@ def find_neighbours(x, h, support: float = 2.0, active=None, *,
         parallel = int(np.count_nonzero(active)) >= PARALLEL_MIN_PARTICLES
     tree = _build_tree(x, h, active, int(leaf_size), bool(parallel))
     return _query_tree(tree, n, support, bool(parallel))
+
+
+# --------------------------------------------------------------------------------------
+# candidate lists with a skin (Verlet lists), filtered to the exact lists every step
+# --------------------------------------------------------------------------------------
+
+
+@njit
+def _filter_row(i, cand_offsets, cand_indices, x, h, half_support, out):
+    """Keep the neighbours of i among its candidates, in order, at the start of its own
+    candidate range of ``out``; returns how many. Same expression as the tree search:
+    r2 summed over d = 0, 1, 2 in order (the tree's zero padding adds exact zeros)."""
+    dim = x.shape[1]
+    found = 0
+    h_i = h[i]
+    start = cand_offsets[i]
+    xi0 = x[i, 0]
+    xi1 = x[i, 1] if dim > 1 else 0.0
+    xi2 = x[i, 2] if dim > 2 else 0.0
+    for k in range(start, cand_offsets[i + 1]):
+        j = cand_indices[k]
+        d0 = xi0 - x[j, 0]
+        r2 = d0 * d0
+        if dim > 1:
+            d1 = xi1 - x[j, 1]
+            r2 += d1 * d1
+        if dim > 2:
+            d2 = xi2 - x[j, 2]
+            r2 += d2 * d2
+        t = half_support * (h_i + h[j])
+        if r2 < t * t:
+            out[start + found] = j
+            found += 1
+    return found
+
+
+@njit
+def _compact_row(i, cand_offsets, kept, offsets, indices):
+    start = cand_offsets[i]
+    at = offsets[i]
+    for k in range(offsets[i + 1] - at):
+        indices[at + k] = kept[start + k]
+
+
+@njit_parallel
+def _filter_parallel(cand_offsets, cand_indices, x, h, half_support, kept, counts):
+    for i in prange(x.shape[0]):
+        counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
+
+
+@njit
+def _filter_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts):
+    for i in range(x.shape[0]):
+        counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
+
+
+@njit_parallel
+def _compact_parallel(cand_offsets, kept, offsets, indices):
+    for i in prange(offsets.shape[0] - 1):
+        _compact_row(i, cand_offsets, kept, offsets, indices)
+
+
+@njit
+def _compact_serial(cand_offsets, kept, offsets, indices):
+    for i in range(offsets.shape[0] - 1):
+        _compact_row(i, cand_offsets, kept, offsets, indices)
+
+
+@njit
+def _moved_out_of_skin(x, h, x0, h0, active, half_support, skin):
+    """True when some active particle may have a neighbour outside its candidates: moved
+    by d and grown by dh with d + s/2 dh above its share s/2 skin h0 of the skin (a pair
+    of candidates stays one while both stay within their shares; 1e-9 h0 covers round-off)."""
+    n, dim = x.shape
+    for i in range(n):
+        if not active[i]:
+            continue
+        d2 = 0.0
+        for d in range(dim):
+            dd = x[i, d] - x0[i, d]
+            d2 += dd * dd
+        budget = half_support * (skin * h0[i] - (h[i] - h0[i])) - 1e-9 * h0[i]
+        if budget < 0.0 or d2 > budget * budget:
+            return True
+    return False
+
+
+class SkinNeighbourSearch:
+    """``find_neighbours`` result at every step, with the tree search run only every few.
+
+    The tree search finds candidate lists with h inflated by ``1 + skin``; every call
+    filters them to the exact lists, ``|x_i - x_j| < support (h_i + h_j) / 2`` by the same
+    floating-point expression, order and ascending rows as ``find_neighbours`` (bit for bit
+    the same lists). The candidates are searched again only when ``stale`` says a particle
+    may have left them: it moved by d and its h grew by dh with d + support/2 dh more than
+    support/2 skin h (its share of the skin, measured from the last search), or the set
+    of particles or of active ones changed. ``skin = 0`` searches every step.
+
+    The caller owns everything beyond the particles of the search (ghosts): it asks
+    ``stale`` about the real particles, and when that is true makes its extended set with
+    the inflated reach (``reach_factor``) and calls ``rebuild``.
+    """
+
+    def __init__(self, support: float, skin: float):
+        if not skin >= 0.0:
+            raise ValueError(f"skin must be >= 0, got {skin}")
+        self.support = float(support)
+        self.skin = float(skin)
+        self.searches = 0
+        self.calls = 0
+        self._cand: NeighbourList | None = None
+        self._x0 = self._h0 = self._active0 = None
+
+    @property
+    def reach_factor(self) -> float:
+        """How much further than the kernel support the candidates reach."""
+        return 1.0 + self.skin
+
+    def invalidate(self) -> None:
+        """Forget the candidates (after particles were moved or edited by hand)."""
+        self._cand = None
+
+    def stale(self, x: np.ndarray, h: np.ndarray, active: np.ndarray) -> bool:
+        """Whether the candidates must be searched again for these real particles."""
+        if self._cand is None or self.skin == 0.0 or x.shape != self._x0.shape:
+            return True
+        if not np.array_equal(active, self._active0):
+            return True
+        return bool(_moved_out_of_skin(x, h, self._x0, self._h0, active, 0.5 * self.support,
+                                       self.skin))
+
+    def rebuild(self, xe: np.ndarray, he: np.ndarray, active_e, x: np.ndarray, h: np.ndarray,
+                active: np.ndarray) -> None:
+        """Search the candidates of the extended set (xe, he, active_e: real particles
+        first, then ghosts made with ``reach_factor`` times the reach) and remember the
+        real particles' x, h, active."""
+        self._cand = find_neighbours(xe, he * self.reach_factor, self.support, active_e)
+        self._x0, self._h0, self._active0 = x.copy(), h.copy(), active.copy()
+        self.searches += 1
+
+    def lists(self, xe: np.ndarray, he: np.ndarray) -> NeighbourList:
+        """The exact neighbour lists of the extended set (same rows as at ``rebuild``)."""
+        self.calls += 1
+        cand = self._cand
+        if self.skin == 0.0:
+            return cand
+        n = xe.shape[0]
+        if cand is None or cand.n_particles != n:
+            raise RuntimeError("SkinNeighbourSearch.lists called without a matching rebuild")
+        x = np.ascontiguousarray(xe, dtype=np.float64)
+        h = np.ascontiguousarray(he, dtype=np.float64)
+        parallel = n >= PARALLEL_MIN_PARTICLES
+        counts = np.empty(n, dtype=np.int64)
+        kept = np.empty_like(cand.indices)
+        (_filter_parallel if parallel else _filter_serial)(
+            cand.offsets, cand.indices, x, h, 0.5 * self.support, kept, counts)
+        offsets = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(counts, out=offsets[1:])
+        indices = np.empty(int(offsets[-1]), dtype=cand.indices.dtype)
+        (_compact_parallel if parallel else _compact_serial)(cand.offsets, kept, offsets, indices)
+        return _frozen(offsets, indices)
 
 
 # --------------------------------------------------------------------------------------

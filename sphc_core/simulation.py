@@ -19,12 +19,12 @@ from pydantic import ValidationError
 
 from . import registry
 from .bodies import lattice_points
-from .boundaries import apply_periodic_wrap, make_ghosts, reflect_at_walls
+from .boundaries import apply_periodic_wrap, plan_ghosts, reflect_at_walls
 from .deck import Boundary, Deck, MaterialSpec, deck_to_yaml
 from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
-from .neighbours import find_neighbours
+from .neighbours import SkinNeighbourSearch
 from .sph import density_loop, hydro_loop, ring_loop, smoothing_length_from_density, sums_loop
 from .stages import EvalContext, Stage
 from .state import ParticleState
@@ -220,6 +220,7 @@ class Simulation:
             self.stages = build_stages(self.deck, self.models)
         for stage in self.stages:
             stage.setup(self)
+        self._search = SkinNeighbourSearch(self.models.kernel.support, self.deck.sph.neighbour_skin)
 
     # --- construction -------------------------------------------------------------------
     @classmethod
@@ -262,6 +263,7 @@ class Simulation:
         """Recompute density, EOS, rates and dt from x, v, e, h after editing the state by
         hand (tests, custom set-ups). The quiet-start correction is kept as it is."""
         st = self.state
+        self._search.invalidate()
         nl, xe, ve, src = self._neighbours(st.x, st.v, st.h)
         self._density(nl, xe, src)
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras()))
@@ -330,9 +332,17 @@ class Simulation:
         return out
 
     def _neighbours(self, x, v, h):
+        """Neighbour lists of the particles and their ghosts (exact, every call); the
+        candidate lists and the ghost set behind them are renewed only when stale."""
         st = self.state
-        if self.boundaries:
-            g = make_ghosts(self.boundaries, x, v, self._reach(h))
+        search = self._search
+        stale = search.stale(x, h, st.active)
+        if stale:
+            self._ghost_plan = (plan_ghosts(self.boundaries, x, search.reach_factor * self._reach(h))
+                                if self.boundaries else None)
+        plan = self._ghost_plan
+        if plan is not None:
+            g = plan.apply(x, v)
             src = np.concatenate([np.arange(st.n), g.source])
             xe = np.concatenate([x, g.x])
             ve = np.concatenate([v, g.v])
@@ -340,11 +350,12 @@ class Simulation:
         else:
             src, xe, ve = None, x, v
         he = h if src is None else h[src]
-        active = None if src is None else st.active[src]
-        if src is None and not st.active.all():
-            active = st.active
-        nl = find_neighbours(xe, he, self.models.kernel.support, active)
-        return nl, xe, ve, src
+        if stale:
+            active = None if src is None else st.active[src]
+            if src is None and not st.active.all():
+                active = st.active
+            search.rebuild(xe, he, active, x, h, st.active)
+        return search.lists(xe, he), xe, ve, src
 
     def _ext(self, arr, src):
         return arr if src is None else arr[src]

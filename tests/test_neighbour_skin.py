@@ -1,0 +1,116 @@
+"""Candidate lists with a skin (``SkinNeighbourSearch``): the lists it gives are exactly
+those of a fresh search, however far the particles moved, and a whole run with a skin is
+bit for bit the run that searches every step (ghosts, fracture, stress points included)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sphc_core.neighbours import SkinNeighbourSearch, find_neighbours
+from sphc_core.simulation import Simulation
+
+from .helpers import deck_from
+from .test_cylindrical import noh_cylinder_deck
+from .test_cylindrical_solid import cyl_deck
+from .test_neighbours import FAST, assert_same_lists, particle_sets
+
+
+@settings(FAST, max_examples=60)
+@given(particle_sets(max_n=150), st.sampled_from([0.1, 0.3, 1.0]),
+       st.floats(0.0, 1.6), st.floats(-0.3, 0.4), st.integers(0, 2**32 - 1))
+def test_lists_are_exact_whether_stale_or_not(case, skin, move, grow, seed):
+    """Move every particle by up to ``move`` times its share of the skin and change its h
+    by up to ``grow`` of the skin: when the search says the candidates are still good,
+    the filtered lists equal a fresh search; when not, they do after a rebuild."""
+    x0, h0, support, active, _ = case
+    n, dim = x0.shape
+    act = np.ones(n, dtype=bool) if active is None else active
+    search = SkinNeighbourSearch(support, skin)
+    assert search.stale(x0, h0, act)
+    search.rebuild(x0, h0, active, x0, h0, act)
+    assert_same_lists(search.lists(x0, h0), find_neighbours(x0, h0, support, active))
+    rng = np.random.default_rng(seed)
+    share = 0.5 * support * skin * h0
+    step = rng.normal(size=(n, dim))
+    step *= (rng.random(n) * move * share / np.maximum(np.linalg.norm(step, axis=1), 1e-300))[:, None]
+    x = x0 + step
+    h = h0 * (1.0 + grow * skin * rng.random(n))
+    if search.stale(x, h, act):
+        search.rebuild(x, h, active, x, h, act)
+    assert_same_lists(search.lists(x, h), find_neighbours(x, h, support, active))
+
+
+def test_stale_once_one_particle_leaves_its_share():
+    rng = np.random.default_rng(1)
+    x0, h0 = rng.random((200, 2)), np.full(200, 0.05)
+    act = np.ones(200, dtype=bool)
+    search = SkinNeighbourSearch(2.0, 0.3)
+    search.rebuild(x0, h0, None, x0, h0, act)
+    x = x0.copy()
+    x[:, 0] += 0.9 * 0.3 * 0.05  # everyone within its share (0.015)
+    assert not search.stale(x, h0, act)
+    x[7, 1] += 0.01  # one particle beyond it
+    assert search.stale(x, h0, act)
+    assert not search.stale(x0, h0, act)
+    h = h0.copy()
+    h[3] *= 1.31  # grown by more than the skin
+    assert search.stale(x0, h, act)
+    act2 = act.copy()
+    act2[5] = False  # a change of the active set
+    assert search.stale(x0, h0, act2)
+    with pytest.raises(ValueError, match="skin"):
+        SkinNeighbourSearch(2.0, -0.1)
+
+
+def with_skin(deck, skin):
+    return deck.model_copy(update={"sph": deck.sph.model_copy(update={"neighbour_skin": skin})})
+
+
+ROD_ON_PLATE = (
+    '  - {name: rod, material: al, shape: {kind: box, lower: ["0 mm", "0.25 mm"], '
+    'upper: ["3 mm", "6.25 mm"]}, spacing: "0.5 mm", velocity: ["0 m/s", "-2000 m/s"]}\n'
+    '          - {name: plate, material: al, shape: {kind: box, lower: ["0 mm", "-3 mm"], '
+    'upper: ["10 mm", "0 mm"]}, spacing: "0.5 mm"}')
+
+PLANAR_PERIODIC = deck_from("""\
+    geometry: 2d
+    materials:
+      gas: {eos: {name: ideal_gas, gamma: 1.4}}
+    bodies:
+      - {name: left, material: gas, shape: {kind: box, lower: ["0 m", "0 m"], upper: ["0.5 m", "0.2 m"]},
+         spacing: "0.02 m", density: "1 kg/m^3", pressure: "1 Pa", velocity: ["300 m/s", "50 m/s"]}
+      - {name: right, material: gas, shape: {kind: box, lower: ["0.5 m", "0 m"], upper: ["1 m", "0.2 m"]},
+         spacing: "0.02 m", density: "0.125 kg/m^3", pressure: "0.1 Pa"}
+    boundaries: [{kind: periodic, axis: x, lower: "0 m", upper: "1 m"},
+                 {kind: wall, axis: y, lower: "0 m", upper: "0.2 m"}]
+    run: {t_end: "1 s"}
+    output: {snapshots: false}
+    """)
+
+
+@pytest.mark.parametrize("name, deck, steps", [
+    ("noh cylinder (axis mirror + periodic)", noh_cylinder_deck(0.02, 1.0), 150),
+    ("planar shock tube (periodic corner ghosts + walls)", PLANAR_PERIODIC, 150),
+    ("rod on plate, tensor (plastic impact)", cyl_deck("tensor", ROD_ON_PLATE, run='t_end: "3 us"'), 120),
+    ("rod on plate, vsp (stress points)", cyl_deck("vsp", ROD_ON_PLATE, run='t_end: "3 us"'), 120),
+])
+def test_a_run_with_a_skin_is_the_run_without(name, deck, steps):
+    runs = []
+    for skin in (0.0, 0.3):
+        sim = Simulation.from_deck(with_skin(deck, skin))
+        for _ in range(steps):
+            sim.step()
+        runs.append(sim)
+    plain, skinned = runs
+    for field in ("x", "v", "e", "rho", "p", "h"):
+        np.testing.assert_array_equal(getattr(skinned.state, field), getattr(plain.state, field),
+                                      err_msg=f"{name}: {field}")
+    for key, arr in plain.state.extra.items():
+        np.testing.assert_array_equal(skinned.state.extra[key], arr, err_msg=f"{name}: {key}")
+    search = skinned._search
+    print(f"{name}: {search.searches} searches in {search.calls} calls")
+    assert plain._search.searches == plain._search.calls
+    assert search.searches < 0.5 * search.calls, "the skin must save searches"
