@@ -90,6 +90,14 @@ def reference(x, rho0, k0, s1, alpha_c, x_cap, u0, du, e_tab, de_tab):
     x >= 1: Hugoniot (capped at x_cap, then linear); x < 1: decaying cold curve and the
     isentrope energy read from the table.
     """
+    e_s = hermite(np.log(x), u0, du, e_tab, de_tab)[0] if x < 1.0 else 0.0
+    return reference_es(x, rho0, k0, s1, alpha_c, x_cap, e_s)
+
+
+@njit
+def reference_es(x, rho0, k0, s1, alpha_c, x_cap, e_s):
+    """:func:`reference` with the isentrope energy E_s(x) given (only used for x < 1), so a
+    caller that has it already (from :func:`isentrope`) skips the table and the log."""
     if x >= 1.0:
         if x <= x_cap:
             p, dp_dx = hugoniot_p(x, k0, s1)
@@ -112,8 +120,7 @@ def reference(x, rho0, k0, s1, alpha_c, x_cap, u0, du, e_tab, de_tab):
     dph_deta = k0 * (1.0 + s1 * eta) / (d * d * d)
     p = ph * decay
     dp_deta = (dph_deta - 2.0 * alpha_c * eta * ph) * decay
-    e, _ = hermite(np.log(x), u0, du, e_tab, de_tab)
-    return p, dp_deta / (x * x) / rho0, e, p / (rho0 * rho0 * x * x)
+    return p, dp_deta / (x * x) / rho0, e_s, p / (rho0 * rho0 * x * x)
 
 
 @njit
@@ -154,11 +161,38 @@ def hermite(u, u0, du, f, df):
 
 
 @njit
+def hermite2(u, u0, du, f, df, g, dg):
+    """Values of two tables on the same grid at the same u: (f(u), g(u)), each as
+    :func:`hermite` gives it, with the cell and the basis weights found once."""
+    n = f.shape[0]
+    s = (u - u0) / du
+    if s <= 0.0:
+        return f[0] + df[0] * (u - u0), g[0] + dg[0] * (u - u0)
+    if s >= n - 1:
+        d = u - (u0 + (n - 1) * du)
+        return f[n - 1] + df[n - 1] * d, g[n - 1] + dg[n - 1] * d
+    nearest = np.floor(s + 0.5)
+    if abs(s - nearest) < 1e-9:
+        k = int(nearest)
+        return f[k], g[k]
+    i = int(s)
+    if i > n - 2:
+        i = n - 2
+    t = s - i
+    t2 = t * t
+    t3 = t2 * t
+    h00 = 2.0 * t3 - 3.0 * t2 + 1.0
+    h10 = (t3 - 2.0 * t2 + t) * du
+    h01 = -2.0 * t3 + 3.0 * t2
+    h11 = (t3 - t2) * du
+    return (h00 * f[i] + h10 * df[i] + h01 * f[i + 1] + h11 * df[i + 1],
+            h00 * g[i] + h10 * dg[i] + h01 * g[i + 1] + h11 * dg[i + 1])
+
+
+@njit
 def isentrope(x, u0, du, e_tab, de_tab, lnt_tab, dlnt_tab):
     """Energy E_s (J/kg) and temperature T_s (K) on the isentrope through (rho0, T0)."""
-    u = np.log(x)
-    e, _ = hermite(u, u0, du, e_tab, de_tab)
-    lnt, _ = hermite(u, u0, du, lnt_tab, dlnt_tab)
+    e, lnt = hermite2(np.log(x), u0, du, e_tab, de_tab, lnt_tab, dlnt_tab)
     return e, np.exp(lnt)
 
 
@@ -171,7 +205,14 @@ def mg_pressure(x, rho, eps, rho0, k0, s1, g_b, g_1, kappa, alpha_c, x_cap, u0, 
     P = P_r + Gamma rho (eps - E_r); Eq. (5), Evans et al., with the finding-1 mapping.
     c^2 = dP/drho|_eps + P/rho^2 dP/deps|_rho.
     """
-    pr, dpr, er, der = reference(x, rho0, k0, s1, alpha_c, x_cap, u0, du, e_tab, de_tab)
+    e_s = hermite(np.log(x), u0, du, e_tab, de_tab)[0] if x < 1.0 else 0.0
+    return mg_pressure_es(x, rho, eps, e_s, rho0, k0, s1, g_b, g_1, kappa, alpha_c, x_cap)
+
+
+@njit
+def mg_pressure_es(x, rho, eps, e_s, rho0, k0, s1, g_b, g_1, kappa, alpha_c, x_cap):
+    """:func:`mg_pressure` with the isentrope energy E_s(x) given (see :func:`reference_es`)."""
+    pr, dpr, er, der = reference_es(x, rho0, k0, s1, alpha_c, x_cap, e_s)
     g, dg_dx = gamma_of(x, g_b, g_1, kappa)
     grho = g * rho
     dgrho = g + x * dg_dx  # d(Gamma rho)/drho = Gamma + rho dGamma/drho

@@ -56,7 +56,7 @@ from sphc_core.units import (
     Velocity,
 )
 
-from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure
+from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure, mg_pressure_es
 from ._saha import N_A, R_GAS, saha
 
 P_ATM = 101325.0  # Pa, "1 bar" states of the energy ladder are taken at 1 atm
@@ -193,21 +193,20 @@ def _invert_ionising(rho, eg, t_a, t_b, par, chi, ln_g):
 
 
 @njit
-def _cond_p(x, rho, eps, par, e_tab, de_tab):
+def _cond_p(x, rho, eps, es, par):
     """Condensed-phase pressure and c^2 (uncut), with the cavitation floor.
 
+    es: the isentrope energy E_s at max(x, x_b) (only used below rho0).
     Below x_b (the 1-bar boiling-liquid density) condensed matter does not stretch further:
     a particle there is condensed material at x_b plus voids, P = (x/x_b) P_MG(x_b, eps).
     """
     rho0 = par[I_RHO0]
     xb = par[I_XB]
     if x >= xb:
-        return mg_pressure(x, rho, eps, rho0, par[I_K0], par[I_S1], par[I_GB], par[I_G1],
-                           par[I_KAPPA], par[I_ALPHA], par[I_XCAP], par[I_U0], par[I_DU],
-                           e_tab, de_tab)
-    pc, _c2 = mg_pressure(xb, rho0 * xb, eps, rho0, par[I_K0], par[I_S1], par[I_GB],
-                          par[I_G1], par[I_KAPPA], par[I_ALPHA], par[I_XCAP], par[I_U0],
-                          par[I_DU], e_tab, de_tab)
+        return mg_pressure_es(x, rho, eps, es, rho0, par[I_K0], par[I_S1], par[I_GB],
+                              par[I_G1], par[I_KAPPA], par[I_ALPHA], par[I_XCAP])
+    pc, _c2 = mg_pressure_es(xb, rho0 * xb, eps, es, rho0, par[I_K0], par[I_S1], par[I_GB],
+                             par[I_G1], par[I_KAPPA], par[I_ALPHA], par[I_XCAP])
     g, _dg = gamma_of(xb, par[I_GB], par[I_G1], par[I_KAPPA])
     p = x / xb * pc
     # dP/drho|_e = P_c/rho_b, dP/de|_rho = Gamma(x_b) rho
@@ -255,7 +254,7 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
                 # (tension at 3x compression, which pulls the pair further together); the
                 # floor state's pressure is the cold-curve stiffness it must have
                 eps = es + cv * (t - ts)
-        p, c2 = _cond_p(x, rho, eps, par, e_tab, de_tab)
+        p, c2 = _cond_p(x, rho, eps, es, par)
         if p < par[I_PMIN]:
             p = par[I_PMIN]
         return p, t, SOLID, c2, True
@@ -263,7 +262,7 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     pminl = par[I_PMINL]
     if e < e_m1 + lf:  # -------------------------------------------------- melting plateau
         f = (e - e_m1) / lf
-        p, c2 = _cond_p(x, rho, e_m1, par, e_tab, de_tab)
+        p, c2 = _cond_p(x, rho, e_m1, es, par)
         pmin = (1.0 - f) * par[I_PMIN] + f * pminl
         if p < pmin:
             p = pmin
@@ -273,11 +272,19 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     if tv >= _BIG or e < e_v1:  # -------------------------------------------------- liquid
         eps = e - lf
         t = ts + (eps - es) / cv
-        p, c2 = _cond_p(x, rho, eps, par, e_tab, de_tab)
+        p, c2 = _cond_p(x, rho, eps, es, par)
         if p < pminl:
             p = pminl
         return p, t, LIQUID, c2, True
-    # ---------------------------------------------------------------------- vapour side
+    return _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g)
+
+
+@njit
+def _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g):
+    """_state above the liquid: vaporisation plateau and the gas segments (es: E_s at
+    max(x, x_b), e_v1: start of the vaporisation plateau at T_vap = tv)."""
+    lf = par[I_LF]
+    pminl = par[I_PMINL]
     eg0 = par[I_EG0]
     seg = _gas_seg_of(tv, par)
     eg_v, pg_v, _z = _gas_e_p(seg, rho, tv, par, chi, ln_g, -1.0)
@@ -288,7 +295,7 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     w = w_raw + shift
     if e < e_v1 + w:  # -------------------------------------------- vaporisation plateau
         f = (e - e_v1) / w
-        p_l, _c2 = _cond_p(x, rho, e_v1 - lf, par, e_tab, de_tab)
+        p_l, _c2 = _cond_p(x, rho, e_v1 - lf, es, par)
         if p_l < pminl:
             p_l = pminl
         p = (1.0 - f) * p_l + f * pg_v
