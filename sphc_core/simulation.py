@@ -250,13 +250,14 @@ class Simulation:
         nl, xe, ve, src = self._neighbours(st.x, st.v, st.h)
         st.rho_corr[:] = 1.0
         st.extra["rho_resid"] = np.zeros(st.n)
-        self._density(nl, xe, src)
+        hoop_sums = self._density(nl, xe, src, ve)
         # quiet start: every solid begins exactly at its reference density (zero pressure)
         summed = st.rho[quiet]
         st.rho_corr[quiet] = rho_given[quiet] / summed
         st.extra["rho_resid"][quiet] = rho_given[quiet] - st.rho_corr[quiet] * summed
         st.rho[quiet] = rho_given[quiet]
-        self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras()))
+        self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
+                                                 hoop_rates=self._hoop_rates(hoop_sums, 2)))
         st.dt = self.deck.run.dt_fixed or self.deck.run.dt_initial or self._stable_dt(prev=math.inf)
 
     def refresh(self) -> None:
@@ -265,8 +266,9 @@ class Simulation:
         st = self.state
         self._search.invalidate()
         nl, xe, ve, src = self._neighbours(st.x, st.v, st.h)
-        self._density(nl, xe, src)
-        self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras()))
+        hoop_sums = self._density(nl, xe, src, ve)
+        self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
+                                                 hoop_rates=self._hoop_rates(hoop_sums, 2)))
         st.dt = self.deck.run.dt_fixed or self._stable_dt(prev=math.inf)
 
     def _current_extras(self) -> dict[str, np.ndarray]:
@@ -281,7 +283,7 @@ class Simulation:
         for stage in self.stages:
             replaced = stage.rates(self, ctx) or replaced
         if not replaced:
-            self._rates(ctx.nl, ctx.xe, ctx.ve, ctx.src, ctx.ve)
+            self._rates(ctx)
 
     # --- pieces of an evaluation -----------------------------------------------------------
     def _reach(self, h):
@@ -369,14 +371,36 @@ class Simulation:
         out[arr.shape[0]:] *= self._ghost_flip
         return out
 
-    def _density(self, nl, xe, src):
+    def _density(self, nl, xe, src, *velocities) -> np.ndarray | None:
+        """Summation density into ``state.rho``. Cylindrical runs: in the same pass, the
+        kernel sums (mu_j / r_j) v_jr W_ij the hoop strain rate needs for each velocity
+        field (extended to the ghosts), returned as (n, k) for ``_hoop_rates``; the density
+        comes out bit for bit as ``summation_density``'s."""
         st = self.state
         resid = st.extra.get("rho_resid")
         if resid is None:
             resid = np.zeros(st.n)
-        density_loop(self.models.kernel)(
-            xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
-            self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
+        if not self.cylindrical:
+            density_loop(self.models.kernel)(
+                xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
+                self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
+            return None
+        mu = self.density_mass()
+        r = st.x[:, 0]
+        sums = self.ring_sums(nl, xe, src, mu, *(mu * v[: st.n, 0] / r for v in velocities))
+        st.rho[:] = st.rho_corr * sums[:, 0] + resid
+        return sums[:, 1:]
+
+    def _hoop_rates(self, hoop_sums: np.ndarray | None, copies: int = 1) -> tuple:
+        """The kernel-smoothed hoop strain rate of the rings for each velocity of
+        ``_density`` (1/s): (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r
+        (exact for v_r = a r), the rate at which the ring density changes through mu alone
+        (``add_ring_hoop``); () in planar runs. ``copies`` repeats a single one."""
+        if hoop_sums is None:
+            return ()
+        st = self.state
+        rates = tuple(st.rho_corr * hoop_sums[:, c] / st.rho for c in range(hoop_sums.shape[1]))
+        return rates * copies
 
     def _eos(self, rho, e):
         st = self.state
@@ -394,12 +418,13 @@ class Simulation:
             cache[mi] = slice(int(idx[0]), int(idx[-1]) + 1) if idx.size else slice(0, 0)
         return cache[mi]
 
-    def _rates(self, nl, xe, ve, src, v_pred):
+    def _rates(self, ctx: EvalContext):
         st = self.state
+        nl, xe, ve, src = ctx.nl, ctx.xe, ctx.ve, ctx.src
         visc = self.models.viscosity
         mu_max = np.zeros(st.n)
         if self.cylindrical:
-            self._ring_rates(nl, xe, ve, src, v_pred, mu_max)
+            self._ring_rates(ctx, mu_max)
         else:
             hydro_loop(self.models.kernel, visc)(
                 xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho, src),
@@ -411,36 +436,26 @@ class Simulation:
             st.dedt[inactive] = 0.0
         self._mu_max = mu_max
 
-    def _ring_rates(self, nl, xe, ve, src, v_pred, mu_max):
+    def _ring_rates(self, ctx: EvalContext, mu_max):
         """Cylindrical pressure force and work as the exact partner of the ring density
         (``_density``): minus the gradient of sum_i m_i e_i(rho_i), pair part in
         ``sph.ring_hydro_rates``, hoop part in ``add_ring_hoop``; the viscosity with the
         mean of the pair's two weights (docs/physics.md, "Forces: the exact partners")."""
         st = self.state
+        nl, xe, ve, src = ctx.nl, ctx.xe, ctx.ve, ctx.src
         visc = self.models.viscosity
         ma, mb, rinv = self.pair_masses(src)
         ring_loop(self.models.kernel, visc)(
             xe, ve, ma, mb, rinv, self._ext(st.h, src), self._ext(st.rho, src),
             self._ext(st.rho_corr * st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices,
             st.n, visc.coefficients(), st.a, st.dedt, mu_max)
-        v = v_pred[: st.n]
-        (rate,) = self.ring_hoop_rates(nl, xe, src, v)
-        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), rate)
-
-    def ring_hoop_rates(self, nl, xe, src, *velocities) -> list[np.ndarray]:
-        """The kernel-smoothed hoop strain rate of the rings for each velocity field, 1/s:
-        (c_k / rho_k) sum_j (mu_j / r_j) v_jr W_kj, mu = m / 2 pi r (exact for v_r = a r):
-        the rate at which the ring density changes through mu alone (``add_ring_hoop``)."""
-        st = self.state
-        r = st.x[:, 0]
-        mu = self.density_mass()
-        sums = self.ring_sums(nl, xe, src, *(mu * v[: st.n, 0] / r for v in velocities))
-        return [st.rho_corr * sums[:, c] / st.rho for c in range(len(velocities))]
+        # the pair work is done at ve: the hoop rate at ve is its partner
+        self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), ctx.hoop_rate_ve)
 
     def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate):
         """The hoop force of sigma_tt = -p + S_tt on the rings, added to ``state.a`` with its
         work in ``state.dedt`` (pressure p and hoop deviator S_tt in Pa; ``hoop_rate`` from
-        ``ring_hoop_rates`` at the velocities of the pair work): the hoop part of minus the
+        ``EvalContext.hoop_rates`` at the velocity of the pair work): the hoop part of minus the
         gradient of sum m e(rho) for the pressure, and the partner of the hoop strain rate
         ``hoop_rate`` the solid stages give the deviator,
 
@@ -523,9 +538,10 @@ class Simulation:
         x_half = {name: st.extra[name] + half * st.extra[rate] for name, rate in integrated}
         x_pred = {name: x_half[name] + half * st.extra[rate] for name, rate in integrated}
         nl, xe, ve, src = self._neighbours(st.x, v_pred, st.h)
-        self._density(nl, xe, src)
-        self._evaluate_after_density(EvalContext(nl, xe, ve, src, e_pred, x_pred, dt,
-                                                 self.ext_vector(v_half, src)))
+        v_drift = self.ext_vector(v_half, src)
+        hoop_sums = self._density(nl, xe, src, v_drift, ve)
+        self._evaluate_after_density(EvalContext(nl, xe, ve, src, e_pred, x_pred, dt, v_drift,
+                                                 hoop_rates=self._hoop_rates(hoop_sums)))
         st.v = v_half + half * st.a
         st.e = e_half + half * st.dedt
         for name, rate in integrated:

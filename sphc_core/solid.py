@@ -845,15 +845,14 @@ class SolidStageBase(Stage):
     def _out_of_plane_rate(self, sim, ctx) -> np.ndarray:
         """Strain rate normal to the plane of a 2-D run: 0 (plane strain), or the hoop
         strain rate of an axisymmetric run, the kernel-smoothed v_r / r the ring density
-        sees (``Simulation.ring_hoop_rates``), whose partner force is the kernel sum of
+        sees (``EvalContext.hoop_rates``), whose partner force is the kernel sum of
         ``Simulation.add_ring_hoop``. Keeps the same rate at the predicted velocity for the
         hoop work (``rates``)."""
         st = sim.state
         if not getattr(sim, "cylindrical", False):
             return np.zeros(st.n)
-        rate, self._hoop_rate_ve = sim.ring_hoop_rates(ctx.nl, ctx.xe, ctx.src,
-                                                       ctx.v_drift, ctx.ve)
-        return rate
+        self._hoop_rate_ve = ctx.hoop_rate_ve
+        return ctx.hoop_rates[0]
 
     def elastic_energy(self, sim) -> float:
         """sum m S:S / (4 G rho): the elastic shear energy (a part of sum m e), J."""

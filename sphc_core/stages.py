@@ -48,11 +48,20 @@ class EvalContext:
     #: x (integrated with ``ve``, the predicted velocity, it drifts off and a resting solid
     #: is unstable; docs/solid.md)
     v_half: np.ndarray | None = None
+    #: cylindrical runs: the rings' kernel-smoothed hoop strain rate v_r / r (1/s, (n,)) at
+    #: ``v_drift`` and at ``ve``, summed with the density (``Simulation._hoop_rates``);
+    #: () in planar runs
+    hoop_rates: tuple = ()
 
     @property
     def v_drift(self) -> np.ndarray:
         """The velocity configuration-like fields drift with: ``v_half``, or ``ve``."""
         return self.ve if self.v_half is None else self.v_half
+
+    @property
+    def hoop_rate_ve(self) -> np.ndarray:
+        """The hoop strain rate at ``ve``, the partner of the pair work's hoop force."""
+        return self.hoop_rates[1]
 
     def ext(self, arr: np.ndarray) -> np.ndarray:
         return arr if self.src is None else arr[self.src]
