@@ -41,9 +41,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from sphc_core.jit import njit
+
+#: small helpers of the per-particle state, inlined into the kernel that calls them (numba IR
+#: level; options otherwise those of ``sphc_core.jit.njit``). A call that numba leaves in place
+#: costs an atomic reference-count increment and decrement for every array it passes (the
+#: tables, the parameter vector): more than the arithmetic of the sphc EOS's solid state.
+njit_inline = numba.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 #: monatomic ideal-gas Grueneisen parameter, the low-density limit of Gamma
 GAMMA_GAS = 2.0 / 3.0
@@ -160,7 +167,7 @@ def hermite(u, u0, du, f, df):
     return val, dval
 
 
-@njit
+@njit_inline
 def hermite2(u, u0, du, f, df, g, dg):
     """Values of two tables on the same grid at the same u: (f(u), g(u)), each as
     :func:`hermite` gives it, with the cell and the basis weights found once."""
@@ -189,7 +196,7 @@ def hermite2(u, u0, du, f, df, g, dg):
             h00 * g[i] + h10 * dg[i] + h01 * g[i + 1] + h11 * dg[i + 1])
 
 
-@njit
+@njit_inline
 def isentrope(x, u0, du, e_tab, de_tab, lnt_tab, dlnt_tab):
     """Energy E_s (J/kg) and temperature T_s (K) on the isentrope through (rho0, T0)."""
     e, lnt = hermite2(np.log(x), u0, du, e_tab, de_tab, lnt_tab, dlnt_tab)

@@ -56,7 +56,7 @@ from sphc_core.units import (
     Velocity,
 )
 
-from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure, mg_pressure_es
+from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure, mg_pressure_es, njit_inline
 from ._saha import N_A, R_GAS, saha
 
 P_ATM = 101325.0  # Pa, "1 bar" states of the energy ladder are taken at 1 atm
@@ -80,7 +80,7 @@ GATE_STIFFNESS = 1.0
 # numba kernels
 
 
-@njit
+@njit_inline
 def _melt_T(x, par, ts):
     """Melting temperature T_m(rho) (K); ts = T_s(x) for the Lindemann form."""
     tm1 = par[I_TM1]
@@ -99,7 +99,7 @@ def _melt_T(x, par, ts):
     return t_sg + par[I_SGSHIFT]
 
 
-@njit
+@njit_inline
 def _vap_T(x, par, tm):
     """Vaporisation temperature T_vap(rho) (K); 'infinite' for rho >= rho0."""
     if x >= 1.0:
@@ -192,7 +192,7 @@ def _invert_ionising(rho, eg, t_a, t_b, par, chi, ln_g):
     return t
 
 
-@njit
+@njit_inline
 def _cond_p(x, rho, eps, es, par):
     """Condensed-phase pressure and c^2 (uncut), with the cavitation floor.
 
@@ -231,7 +231,7 @@ def _saha_c2(rho, T, p, z, par, chi, ln_g):
     return p_r - p_t * e_r / e_t + p / (rho * rho) * p_t / e_t
 
 
-@njit
+@njit_inline
 def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     """(P, T, phase, c^2, exact) of one state; exact = False asks for a numerical c^2."""
     rho0 = par[I_RHO0]
@@ -242,6 +242,10 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     cv = par[I_CV]
     tm = _melt_T(xr, par, ts)
     e_m1 = es + cv * (tm - ts)
+    lf = par[I_LF]
+    pminl = par[I_PMINL]
+    # each branch sets the thermal energy eps, the tension limit p_cut, T and the phase;
+    # one pressure evaluation (one inlined copy of _cond_p) serves all three
     if e < e_m1:  # ---------------------------------------------------------- solid
         t = ts + (e - es) / cv
         eps = e
@@ -254,29 +258,30 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
                 # (tension at 3x compression, which pulls the pair further together); the
                 # floor state's pressure is the cold-curve stiffness it must have
                 eps = es + cv * (t - ts)
-        p, c2 = _cond_p(x, rho, eps, es, par)
-        if p < par[I_PMIN]:
-            p = par[I_PMIN]
-        return p, t, SOLID, c2, True
-    lf = par[I_LF]
-    pminl = par[I_PMINL]
-    if e < e_m1 + lf:  # -------------------------------------------------- melting plateau
+        p_cut = par[I_PMIN]
+        ph = SOLID
+        exact = True
+    elif e < e_m1 + lf:  # ------------------------------------------------ melting plateau
         f = (e - e_m1) / lf
-        p, c2 = _cond_p(x, rho, e_m1, es, par)
-        pmin = (1.0 - f) * par[I_PMIN] + f * pminl
-        if p < pmin:
-            p = pmin
-        return p, tm, SOLID if f < 0.5 else LIQUID, c2, False
-    tv = _vap_T(x, par, tm)
-    e_v1 = es + lf + cv * (tv - ts)
-    if tv >= _BIG or e < e_v1:  # -------------------------------------------------- liquid
-        eps = e - lf
+        eps = e_m1
+        p_cut = (1.0 - f) * par[I_PMIN] + f * pminl
+        t = tm
+        ph = SOLID if f < 0.5 else LIQUID
+        exact = False
+    else:
+        tv = _vap_T(x, par, tm)
+        e_v1 = es + lf + cv * (tv - ts)
+        if not (tv >= _BIG or e < e_v1):  # ------------------------------ vapour side
+            return _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g)
+        eps = e - lf  # ------------------------------------------------------------ liquid
         t = ts + (eps - es) / cv
-        p, c2 = _cond_p(x, rho, eps, es, par)
-        if p < pminl:
-            p = pminl
-        return p, t, LIQUID, c2, True
-    return _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g)
+        p_cut = pminl
+        ph = LIQUID
+        exact = True
+    p, c2 = _cond_p(x, rho, eps, es, par)
+    if p < p_cut:
+        p = p_cut
+    return p, t, ph, c2, exact
 
 
 @njit
@@ -347,15 +352,32 @@ def _sphc_eval(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g, p, cs, 
     for i in range(rho.shape[0]):
         r = rho[i]
         ei = e[i]
-        pi, ti, ph, c2, exact = _state(r, ei, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g)
+        # k = 0: the state; k = 1..4 its neighbours in rho and e for the isentropic derivative
+        # of this pressure surface, c^2 = dP/drho|_e + P/rho^2 dP/de, if _state has no exact
+        # c^2 (one call site, so _state is inlined here once)
+        h = 1e-6
+        de = 1e-6 * max(abs(ei), 1e4)
+        pi = ti = c2 = pp = pm = pe = pw = 0.0
+        ph = SOLID
+        exact = True
+        for k in range(5):
+            rk = r * (1.0 + h) if k == 1 else (r * (1.0 - h) if k == 2 else r)
+            ek = ei + de if k == 3 else (ei - de if k == 4 else ei)
+            pk, tk, phk, c2k, exk = _state(rk, ek, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi,
+                                           ln_g)
+            if k == 0:
+                pi, ti, ph, c2, exact = pk, tk, phk, c2k, exk
+                if exact:
+                    break
+            elif k == 1:
+                pp = pk
+            elif k == 2:
+                pm = pk
+            elif k == 3:
+                pe = pk
+            else:
+                pw = pk
         if not exact:
-            # isentropic derivative of this pressure surface: c^2 = dP/drho|_e + P/rho^2 dP/de
-            h = 1e-6
-            de = 1e-6 * max(abs(ei), 1e4)
-            pp = _state(r * (1.0 + h), ei, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g)[0]
-            pm = _state(r * (1.0 - h), ei, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g)[0]
-            pe = _state(r, ei + de, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g)[0]
-            pw = _state(r, ei - de, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g)[0]
             c2 = (pp - pm) / (2.0 * h * r) + pi / (r * r) * (pe - pw) / (2.0 * de)
         floor2 = 5.0 / 3.0 * rm * ti
         if floor2 < c_floor2:
