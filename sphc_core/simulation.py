@@ -452,7 +452,7 @@ class Simulation:
         # the pair work is done at ve: the hoop rate at ve is its partner
         self.add_ring_hoop(nl, xe, src, st.p, np.zeros(st.n), ctx.hoop_rate_ve)
 
-    def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate):
+    def add_ring_hoop(self, nl, xe, src, p, s_tt, hoop_rate, hoop_sum=None):
         """The hoop force of sigma_tt = -p + S_tt on the rings, added to ``state.a`` with its
         work in ``state.dedt`` (pressure p and hoop deviator S_tt in Pa; ``hoop_rate`` from
         ``EvalContext.hoop_rates`` at the velocity of the pair work): the hoop part of minus the
@@ -463,13 +463,21 @@ class Simulation:
         included; tends to -sigma_tt / (rho r) for smooth fields),
         de  -= ((p_k - S_tt,k) / rho_k) hoop_rate_k,
 
-        so the pair cancels exactly in the total energy."""
+        so the pair cancels exactly in the total energy. ``hoop_sum``: that kernel sum
+        (n,) if a force loop already made it from ``hoop_weights``."""
         st = self.state
         r = st.x[:, 0]
         q = p - s_tt
-        s_hoop = self.ring_sums(nl, xe, src, st.m * st.rho_corr * q / st.rho**2)[:, 0]
-        st.a[:, 0] += s_hoop / (2.0 * np.pi * r * r)
+        if hoop_sum is None:
+            hoop_sum = self.ring_sums(nl, xe, src, st.m * st.rho_corr * q / st.rho**2)[:, 0]
+        st.a[:, 0] += hoop_sum / (2.0 * np.pi * r * r)
         st.dedt -= q / st.rho * hoop_rate
+
+    def hoop_weights(self, src, p, s_tt) -> np.ndarray:
+        """The weights m c (p - S_tt) / rho^2 of ``add_ring_hoop``'s kernel sum, extended to
+        the ghosts, for a force loop that sums them in its own pass."""
+        st = self.state
+        return self._ext(st.m * st.rho_corr * (p - s_tt) / st.rho**2, src)
 
     def _stable_dt(self, prev: float) -> float:
         st, opts = self.state, self.deck.sph

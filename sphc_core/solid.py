@@ -615,7 +615,7 @@ def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, da
 
 
 def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
-                 dim, use_as, as_exp, q0, a_out, dedt_out, mu_max_out):
+                 dim, use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
     ``kernel_dwdr``, ``visc_pi`` bound by ``specialize``):
@@ -633,11 +633,17 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
     ``corrected_velocity_gradient``'s L and the pressure term that of the ring density
     (up to the quiet-start factor, as in planar runs; the hoop part:
     ``Simulation.add_ring_hoop``).
-    f = W(r / h, 1) / W(q0, 1): kernels scale as W(r, h) = W(r / h, 1) / h^d."""
+    f = W(r / h, 1) / W(q0, 1): kernels scale as W(r, h) = W(r / h, 1) / h^d.
+
+    With ``hoop_w`` (extended, non-empty: cylindrical runs) it also sums
+    hoop_out_i = sum_j hoop_w_j W_ij, self term included, for the hoop force
+    (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums``."""
     inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
     quartic = as_exp == 4.0
+    hoop = hoop_w.shape[0] > 0
     for i in prange(n_real):
         pr_i = p[i] / (rho[i] * rho[i])
+        hoop_sum = hoop_w[i] * kernel_w(0.0, h[i], dim) if hoop else 0.0
         a0 = 0.0
         a1 = 0.0
         a2 = 0.0
@@ -658,6 +664,8 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
                 d2 = x[i, 2] - x[j, 2]
                 w2 = v[i, 2] - v[j, 2]
             r2 = d0 * d0 + d1 * d1 + d2 * d2
+            if hoop:
+                hoop_sum += hoop_w[j] * kernel_w(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
             if r2 == 0.0:
                 continue
             vr = w0 * d0 + w1 * d1 + w2 * d2
@@ -714,6 +722,8 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
             a_out[i, 2] = a2
         dedt_out[i] = de
         mu_max_out[i] = mu_max
+        if hoop:
+            hoop_out[i] = hoop_sum
 
 
 def _tensor_return(lo, hi, dt, plastic_rate, s, eps_p, eps_rate, damage, wp, rho, p, T,
@@ -980,14 +990,17 @@ class TensorSolidStage(SolidStageBase):
         # density and of L (docs/physics.md, "Forces: the exact partners"); the pressure
         # without the quiet-start factor c, as in planar runs: the stress force has none,
         # and at a free surface the two must cancel (with c p a thin ring rings 1.6% slow)
+        s_tt = -(self._s_used[:, 0] + self._s_used[:, 1]) if cyl else None
+        hoop_w = sim.hoop_weights(ctx.src, st.p, s_tt) if cyl else np.zeros(0)
+        hoop_sum = np.zeros(st.n if cyl else 0)
         loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
              ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
              ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self.dim, self._use_as,
-             float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor,
-             st.a, st.dedt, mu_max)
+             float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor, hoop_w,
+             st.a, st.dedt, mu_max, hoop_sum)
         if cyl:
-            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p,
-                              -(self._s_used[:, 0] + self._s_used[:, 1]), self._hoop_rate_ve)
+            sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p, s_tt, self._hoop_rate_ve,
+                              hoop_sum=hoop_sum)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0
