@@ -51,6 +51,7 @@ def bench(deck_path: Path, t_end: str | None) -> dict:
             "run_wall_s": w2 - w1, "run_cpu_s": c2 - c1,
             "particle_steps_per_s": sim.state.n * steps / max(w2 - w1, 1e-12),
             "particle_steps_per_cpu_s": sim.state.n * steps / max(c2 - c1, 1e-12),
+            "tree_searches": sim.neighbour_search.searches, "neighbour_calls": sim.neighbour_search.calls,
             "load_average": os.getloadavg()[0]}
 
 
@@ -67,7 +68,8 @@ def main(argv=None):
         print(f"{r['deck']}: {r['particles']} particles, {r['steps']} steps to {r['t_us']:.2f} us; "
               f"set-up {r['setup_wall_s']:.1f} s; run wall {r['run_wall_s']:.1f} s, "
               f"CPU {r['run_cpu_s']:.1f} s; {r['particle_steps_per_s']:.3g} particle-steps/s "
-              f"({r['particle_steps_per_cpu_s']:.3g} per CPU-second); load {r['load_average']:.1f}\n"
+              f"({r['particle_steps_per_cpu_s']:.3g} per CPU-second); load {r['load_average']:.1f}; "
+              f"tree searches {r['tree_searches']} in {r['neighbour_calls']} neighbour calls\n"
               f"  {r['verdict']}", flush=True)
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2))

@@ -220,7 +220,7 @@ class Simulation:
             self.stages = build_stages(self.deck, self.models)
         for stage in self.stages:
             stage.setup(self)
-        self._search = SkinNeighbourSearch(self.models.kernel.support, self.deck.sph.neighbour_skin)
+        self.neighbour_search = SkinNeighbourSearch(self.models.kernel.support, self.deck.sph.neighbour_skin)
 
     # --- construction -------------------------------------------------------------------
     @classmethod
@@ -264,7 +264,7 @@ class Simulation:
         """Recompute density, EOS, rates and dt from x, v, e, h after editing the state by
         hand (tests, custom set-ups). The quiet-start correction is kept as it is."""
         st = self.state
-        self._search.invalidate()
+        self.neighbour_search.invalidate()
         nl, xe, ve, src = self._neighbours(st.x, st.v, st.h)
         hoop_sums = self._density(nl, xe, src, ve)
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
@@ -337,7 +337,7 @@ class Simulation:
         """Neighbour lists of the particles and their ghosts (exact, every call); the
         candidate lists and the ghost set behind them are renewed only when stale."""
         st = self.state
-        search = self._search
+        search = self.neighbour_search
         stale = search.stale(x, h, st.active)
         if stale:
             self._ghost_plan = (plan_ghosts(self.boundaries, x, search.reach_factor * self._reach(h))

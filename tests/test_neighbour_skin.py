@@ -110,7 +110,7 @@ def test_a_run_with_a_skin_is_the_run_without(name, deck, steps):
                                       err_msg=f"{name}: {field}")
     for key, arr in plain.state.extra.items():
         np.testing.assert_array_equal(skinned.state.extra[key], arr, err_msg=f"{name}: {key}")
-    search = skinned._search
+    search = skinned.neighbour_search
     print(f"{name}: {search.searches} searches in {search.calls} calls")
-    assert plain._search.searches == plain._search.calls
+    assert plain.neighbour_search.searches == plain.neighbour_search.calls
     assert search.searches < 0.5 * search.calls, "the skin must save searches"
