@@ -39,11 +39,12 @@ from __future__ import annotations
 import math
 from typing import Literal
 
+import numba
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from sphc_core.interfaces import EquationOfState, ModelParams
-from sphc_core.jit import njit
+from sphc_core.jit import njit, njit_parallel, prange
 from sphc_core.units import (
     Density,
     Dimensionless,
@@ -74,6 +75,12 @@ SOLID, LIQUID, MOLECULAR, ATOMIC, IONISING, IONISED = 0, 1, 2, 3, 4, 5
 #: T_vap(x) = T_b + K (x - x_b) / (1 - x), K set in ``_pack`` so the gate is no stiffer at
 #: its foot than the boiling liquid itself (docs/materials.md, "The gate")
 GATE_STIFFNESS = 1.0
+
+#: the array pass runs on all threads from this many particles on (below, a parallel
+#: region's fork-join costs more than it saves); never changes the result
+PARALLEL_MIN_PARTICLES = 1000
+#: particles per work unit of the parallel pass
+PARALLEL_CHUNK = 256
 
 
 # ------------------------------------------------------------------------------------------
@@ -390,6 +397,23 @@ def _sphc_eval(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g, p, cs, 
         phase[i] = ph
 
 
+@njit_parallel
+def _sphc_eval_parallel(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g, p, cs, T,
+                        phase, threads):
+    """:func:`_sphc_eval` on ``threads`` threads. Thread k takes the chunks k, k + threads,
+    ... of PARALLEL_CHUNK particles (gather form: a chunk writes only its own outputs), so
+    a cluster of costly vapour states is shared out; each chunk runs the serial kernel, so
+    the results are bit for bit those of the serial pass."""
+    n = rho.shape[0]
+    n_chunks = (n + PARALLEL_CHUNK - 1) // PARALLEL_CHUNK
+    for k in prange(threads):
+        for c in range(k, n_chunks, threads):
+            lo = c * PARALLEL_CHUNK
+            hi = min(lo + PARALLEL_CHUNK, n)
+            _sphc_eval(rho[lo:hi], e[lo:hi], par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g,
+                       p[lo:hi], cs[lo:hi], T[lo:hi], phase[lo:hi])
+
+
 @njit
 def _sphc_energy(rho, T, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g, out):
     """Specific energy (J/kg) at (rho, T); at a plateau temperature the plateau start."""
@@ -623,10 +647,15 @@ class SPHCPhaseEOS(EquationOfState):
     # -- the interface ----------------------------------------------------------------------
 
     def evaluate(self, rho, e, p, cs, T, phase):
-        _sphc_eval(np.ascontiguousarray(rho, dtype=np.float64),
-                   np.ascontiguousarray(e, dtype=np.float64), self.par, self.ref.e_tab,
-                   self.ref.de_tab, self.ref.lnt_tab, self.ref.dlnt_tab, self.chi, self.ln_g,
-                   p, cs, T, phase)
+        args = (np.ascontiguousarray(rho, dtype=np.float64),
+                np.ascontiguousarray(e, dtype=np.float64), self.par, self.ref.e_tab,
+                self.ref.de_tab, self.ref.lnt_tab, self.ref.dlnt_tab, self.chi, self.ln_g,
+                p, cs, T, phase)
+        threads = numba.get_num_threads() if args[0].shape[0] >= PARALLEL_MIN_PARTICLES else 1
+        if threads > 1:
+            _sphc_eval_parallel(*args, threads)
+        else:
+            _sphc_eval(*args)
 
     def energy_from_temperature(self, rho, T):
         rho_a, t_a = np.broadcast_arrays(np.asarray(rho, dtype=np.float64),
