@@ -140,7 +140,7 @@ def _gas_seg_of(T, par):
     return 3
 
 
-@njit
+@njit_inline
 def _gas_e_p(seg, rho, T, par, chi, ln_g, z_guess):
     """Gas specific energy above E_g0 (J/kg), pressure (Pa) and Zbar in segment ``seg``."""
     rm = par[I_RM]
@@ -149,12 +149,19 @@ def _gas_e_p(seg, rho, T, par, chi, ln_g, z_guess):
     if seg == 1:
         return par[I_EAT0] + 1.5 * rm * T, rho * rm * T, 0.0
     if seg == 2:
-        z, e_mean = saha(rho * par[I_NKG], T, chi, ln_g, z_guess)
-        e = par[I_EAT0] + 1.5 * (1.0 + z) * rm * T + par[I_NKG] * e_mean
-        return e, (1.0 + z) * rho * rm * T, z
+        return _saha_e_p(rho, T, par, chi, ln_g, z_guess)
     zmax = par[I_ZMAX]
     e = par[I_EAT0] + 1.5 * (1.0 + zmax) * rm * T + par[I_EIONMAX]
     return e, (1.0 + zmax) * rho * rm * T, zmax
+
+
+@njit
+def _saha_e_p(rho, T, par, chi, ln_g, z_guess):
+    """:func:`_gas_e_p` of the ionising segment (seg = 2, Saha equation)."""
+    rm = par[I_RM]
+    z, e_mean = saha(rho * par[I_NKG], T, chi, ln_g, z_guess)
+    e = par[I_EAT0] + 1.5 * (1.0 + z) * rm * T + par[I_NKG] * e_mean
+    return e, (1.0 + z) * rho * rm * T, z
 
 
 @njit
@@ -171,8 +178,8 @@ def _seg_end(seg, par):
 @njit
 def _invert_ionising(rho, eg, t_a, t_b, par, chi, ln_g):
     """T in [t_a, t_b] with gas energy eg in the Saha segment (Illinois regula falsi)."""
-    fa = _gas_e_p(2, rho, t_a, par, chi, ln_g, -1.0)[0] - eg
-    fb = _gas_e_p(2, rho, t_b, par, chi, ln_g, -1.0)[0] - eg
+    fa = _saha_e_p(rho, t_a, par, chi, ln_g, -1.0)[0] - eg
+    fb = _saha_e_p(rho, t_b, par, chi, ln_g, -1.0)[0] - eg
     if fa >= 0.0:
         return t_a
     if fb <= 0.0:
@@ -182,7 +189,7 @@ def _invert_ionising(rho, eg, t_a, t_b, par, chi, ln_g):
     z = -1.0
     for _ in range(200):
         t = (t_a * fb - t_b * fa) / (fb - fa)
-        e, _p, z = _gas_e_p(2, rho, t, par, chi, ln_g, z)
+        e, _p, z = _saha_e_p(rho, t, par, chi, ln_g, z)
         f = e - eg
         if abs(t_b - t_a) < 1e-13 * t or f == 0.0:
             break
@@ -227,10 +234,10 @@ def _saha_c2(rho, T, p, z, par, chi, ln_g):
     functions, no inversion needed)."""
     hr = 1e-5 * rho
     ht = 1e-5 * T
-    e1, p1, _z = _gas_e_p(2, rho + hr, T, par, chi, ln_g, z)
-    e0, p0, _z = _gas_e_p(2, rho - hr, T, par, chi, ln_g, z)
-    e3, p3, _z = _gas_e_p(2, rho, T + ht, par, chi, ln_g, z)
-    e2, p2, _z = _gas_e_p(2, rho, T - ht, par, chi, ln_g, z)
+    e1, p1, _z = _saha_e_p(rho + hr, T, par, chi, ln_g, z)
+    e0, p0, _z = _saha_e_p(rho - hr, T, par, chi, ln_g, z)
+    e3, p3, _z = _saha_e_p(rho, T + ht, par, chi, ln_g, z)
+    e2, p2, _z = _saha_e_p(rho, T - ht, par, chi, ln_g, z)
     p_r = (p1 - p0) / (2.0 * hr)
     e_r = (e1 - e0) / (2.0 * hr)
     p_t = (p3 - p2) / (2.0 * ht)
@@ -252,7 +259,9 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     lf = par[I_LF]
     pminl = par[I_PMINL]
     # each branch sets the thermal energy eps, the tension limit p_cut, T and the phase;
-    # one pressure evaluation (one inlined copy of _cond_p) serves all three
+    # one pressure evaluation (one inlined copy of _cond_p) serves all four
+    f_gas = -1.0  # vaporisation plateau: gas fraction of the pressure mixture
+    pg_v = 0.0
     if e < e_m1:  # ---------------------------------------------------------- solid
         t = ts + (e - es) / cv
         eps = e
@@ -278,45 +287,47 @@ def _state(rho, e, par, e_tab, de_tab, lnt_tab, dlnt_tab, chi, ln_g):
     else:
         tv = _vap_T(x, par, tm)
         e_v1 = es + lf + cv * (tv - ts)
-        if not (tv >= _BIG or e < e_v1):  # ------------------------------ vapour side
-            return _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g)
-        eps = e - lf  # ------------------------------------------------------------ liquid
-        t = ts + (eps - es) / cv
-        p_cut = pminl
-        ph = LIQUID
-        exact = True
+        if tv >= _BIG or e < e_v1:  # ---------------------------------------------- liquid
+            eps = e - lf
+            t = ts + (eps - es) / cv
+            p_cut = pminl
+            ph = LIQUID
+            exact = True
+        else:
+            eg0 = par[I_EG0]
+            seg = _gas_seg_of(tv, par)
+            eg_v, pg_v, _z = _gas_e_p(seg, rho, tv, par, chi, ln_g, -1.0)
+            w_raw = eg0 + eg_v - e_v1
+            shift = par[I_WMIN] - w_raw
+            if shift < 0.0:
+                shift = 0.0
+            w = w_raw + shift
+            if not (e < e_v1 + w):  # ---------------------------------------------- gas
+                return _gas_state(rho, e - eg0 - shift, seg, tv, shift == 0.0, par, chi,
+                                  ln_g)
+            # vaporisation plateau: (1 - f) P_liquid(e_v1) + f P_gas(T_vap), c^2 numerical
+            f_gas = (e - e_v1) / w
+            eps = e_v1 - lf
+            p_cut = pminl
+            t = tv
+            ph = LIQUID if f_gas < 0.5 else seg + 2
+            exact = False
     p, c2 = _cond_p(x, rho, eps, es, par)
     if p < p_cut:
         p = p_cut
+    if f_gas >= 0.0:
+        p = (1.0 - f_gas) * p + f_gas * pg_v
+        c2 = 0.0
     return p, t, ph, c2, exact
 
 
 @njit
-def _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g):
-    """_state above the liquid: vaporisation plateau and the gas segments (es: E_s at
-    max(x, x_b), e_v1: start of the vaporisation plateau at T_vap = tv)."""
-    lf = par[I_LF]
-    pminl = par[I_PMINL]
-    eg0 = par[I_EG0]
-    seg = _gas_seg_of(tv, par)
-    eg_v, pg_v, _z = _gas_e_p(seg, rho, tv, par, chi, ln_g, -1.0)
-    w_raw = eg0 + eg_v - e_v1
-    shift = par[I_WMIN] - w_raw
-    if shift < 0.0:
-        shift = 0.0
-    w = w_raw + shift
-    if e < e_v1 + w:  # -------------------------------------------- vaporisation plateau
-        f = (e - e_v1) / w
-        p_l, _c2 = _cond_p(x, rho, e_v1 - lf, es, par)
-        if p_l < pminl:
-            p_l = pminl
-        p = (1.0 - f) * p_l + f * pg_v
-        return p, tv, LIQUID if f < 0.5 else seg + 2, 0.0, False
-    eg = e - eg0 - shift
+def _gas_state(rho, eg, seg, tv, exact, par, chi, ln_g):
+    """_state in the gas, above the vaporisation plateau: eg is the gas energy above E_g0
+    (J/kg), seg the gas segment holding T_vap = tv, exact = no plateau-width shift."""
     # with no plateau-width shift the vapour's energy does not depend on rho, and the sound
     # speed has a closed form (ideal gas) or comes from derivatives of the Saha functions;
-    # otherwise the caller differentiates the pressure surface numerically
-    exact = shift == 0.0
+    # otherwise the caller differentiates the pressure surface numerically (exact = False)
     rm = par[I_RM]
     t_a = tv
     for _ in range(4):
@@ -338,7 +349,7 @@ def _vapour_state(rho, e, x, es, e_v1, tv, par, chi, ln_g):
                 t = (eg - par[I_EAT0]) / (1.5 * rm)
                 return rho * rm * t, t, ATOMIC, 5.0 / 3.0 * rm * t, exact
             t = _invert_ionising(rho, eg, t_a, t_end, par, chi, ln_g)
-            _e, p, z = _gas_e_p(2, rho, t, par, chi, ln_g, -1.0)
+            _e, p, z = _saha_e_p(rho, t, par, chi, ln_g, -1.0)
             return p, t, IONISING, _saha_c2(rho, t, p, z, par, chi, ln_g), exact
         e_hi, p_hi, _z = _gas_e_p(seg + 1, rho, t_end, par, chi, ln_g, -1.0)
         if eg < e_hi:
