@@ -564,54 +564,56 @@ def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, da
     force uses (the trial capped at the yield surface, at the total rate or, with
     ``plastic_rate``, at the last step's plastic rate ``rate_p``; zero when fractured,
     melted or vapour), P = S B / rho^2 and the artificial stress R."""
-    s = np.empty(nc)
-    rtmp = np.empty((3, 3))
-    sm = np.empty((3, 3))
-    w = np.empty((3, 3))
-    for i in range(lo, hi):
-        fluid = phase[i] >= 1
-        broken = damage[i] >= 1.0
-        g = 0.0 if fluid else shear_fn(rho[i], T[i], p[i], coeffs)
-        g_out[i] = g
-        for c in range(nc):
-            s[c] = s_old[i, c]
-        if fluid or broken or g <= 0.0:
+    # chunks of 256 particles on the threads, each with its own scratch arrays
+    for chunk in prange((hi - lo + 255) // 256):
+        s = np.empty(nc)
+        rtmp = np.empty((3, 3))
+        sm = np.empty((3, 3))
+        w = np.empty((3, 3))
+        for i in range(lo + 256 * chunk, min(hi, lo + 256 * (chunk + 1))):
+            fluid = phase[i] >= 1
+            broken = damage[i] >= 1.0
+            g = 0.0 if fluid else shear_fn(rho[i], T[i], p[i], coeffs)
+            g_out[i] = g
             for c in range(nc):
-                s[c] = 0.0
-        rate = deviator_rate(lg[i], s, g, d_out[i], dim, ds_out[i], sm, w)
-        rate_out[i] = rate
-        if fluid or broken or g <= 0.0:
-            for c in range(nc):
-                ds_out[i, c] = 0.0
-                s_trial[i, c] = s_old[i, c]
-        else:
-            for c in range(nc):
-                s[c] += dt * ds_out[i, c]
-                s_trial[i, c] = s[c]
-            y = flow_fn(eps_p[i], rate_p[i] if plastic_rate else rate, T[i], p[i], rho[i],
-                        coeffs)
-            seq = von_mises(s, dim)
-            if seq > y:
-                f = y / seq if seq > 0.0 else 0.0
+                s[c] = s_old[i, c]
+            if fluid or broken or g <= 0.0:
                 for c in range(nc):
-                    s[c] *= f
-        for c in range(nc):
-            s_out[i, c] = s[c]
-        unpack3(s, dim, sm)
-        inv2 = 1.0 / (rho[i] * rho[i])
-        for a in range(dim):
-            for b in range(dim):
-                acc = 0.0
-                if stress_force:
-                    for k in range(dim):
-                        acc += sm[a, k] * bm[i, k, b]
-                else:
-                    acc = sm[a, b]
-                pm_out[i, a, b] = acc * inv2
-        artificial_stress_tensor(s, p[i], rho[i], eps_as, dim, rtmp)
-        for a in range(dim):
-            for b in range(dim):
-                rm_out[i, a, b] = rtmp[a, b]
+                    s[c] = 0.0
+            rate = deviator_rate(lg[i], s, g, d_out[i], dim, ds_out[i], sm, w)
+            rate_out[i] = rate
+            if fluid or broken or g <= 0.0:
+                for c in range(nc):
+                    ds_out[i, c] = 0.0
+                    s_trial[i, c] = s_old[i, c]
+            else:
+                for c in range(nc):
+                    s[c] += dt * ds_out[i, c]
+                    s_trial[i, c] = s[c]
+                y = flow_fn(eps_p[i], rate_p[i] if plastic_rate else rate, T[i], p[i], rho[i],
+                            coeffs)
+                seq = von_mises(s, dim)
+                if seq > y:
+                    f = y / seq if seq > 0.0 else 0.0
+                    for c in range(nc):
+                        s[c] *= f
+            for c in range(nc):
+                s_out[i, c] = s[c]
+            unpack3(s, dim, sm)
+            inv2 = 1.0 / (rho[i] * rho[i])
+            for a in range(dim):
+                for b in range(dim):
+                    acc = 0.0
+                    if stress_force:
+                        for k in range(dim):
+                            acc += sm[a, k] * bm[i, k, b]
+                    else:
+                        acc = sm[a, b]
+                    pm_out[i, a, b] = acc * inv2
+            artificial_stress_tensor(s, p[i], rho[i], eps_as, dim, rtmp)
+            for a in range(dim):
+                for b in range(dim):
+                    rm_out[i, a, b] = rtmp[a, b]
 
 
 def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
@@ -731,51 +733,52 @@ def _tensor_return(lo, hi, dt, plastic_rate, s, eps_p, eps_rate, damage, wp, rho
     """Radial return to the von Mises surface (``plastic_return``), plastic strain, its
     rate d eps_p / dt, plastic work, damage, fracture and the state code, for particles
     lo..hi of one material and a step dt."""
-    for i in range(lo, hi):
-        rate_p_out[i] = 0.0
-        if phase[i] >= 1:
-            for c in range(nc):
-                s[i, c] = 0.0
-            code_out[i] = 3 if phase[i] == 1 else 4
-            continue
-        if damage[i] >= 1.0:
-            for c in range(nc):
-                s[i, c] = 0.0
-            code_out[i] = 2
-            continue
-        g = shear_fn(rho[i], T[i], p[i], coeffs)
-        if g <= 0.0:
-            for c in range(nc):
-                s[i, c] = 0.0
-            code_out[i] = 3
-            continue
-        seq = von_mises(s[i], dim)
-        deps, y, rate = return_fn(plastic_rate, seq, g, eps_p[i], eps_rate[i], dt, T[i], p[i],
-                                  rho[i], coeffs)
-        if deps > 0.0:
-            f = y / seq if seq > 0.0 else 0.0
-            for c in range(nc):
-                s[i, c] *= f
-            eps_p[i] += deps
-            rate_p_out[i] = deps / dt if dt > 0.0 else 0.0
-            wp[i] += y * deps / rho[i]
-            seq_new = y
-            if seq_new > 0.0:
-                ef = fail_fn(-p[i] / seq_new, rate, T[i], coeffs)
-                if ef < math.inf:
-                    damage[i] += deps / ef if ef > 0.0 else 1.0
-        if frac_stress < math.inf and damage[i] < 1.0:
-            if max_principal(s[i], p[i], dim) >= frac_stress:
+    for chunk in prange((hi - lo + 255) // 256):  # chunks of 256 particles on the threads
+        for i in range(lo + 256 * chunk, min(hi, lo + 256 * (chunk + 1))):
+            rate_p_out[i] = 0.0
+            if phase[i] >= 1:
+                for c in range(nc):
+                    s[i, c] = 0.0
+                code_out[i] = 3 if phase[i] == 1 else 4
+                continue
+            if damage[i] >= 1.0:
+                for c in range(nc):
+                    s[i, c] = 0.0
+                code_out[i] = 2
+                continue
+            g = shear_fn(rho[i], T[i], p[i], coeffs)
+            if g <= 0.0:
+                for c in range(nc):
+                    s[i, c] = 0.0
+                code_out[i] = 3
+                continue
+            seq = von_mises(s[i], dim)
+            deps, y, rate = return_fn(plastic_rate, seq, g, eps_p[i], eps_rate[i], dt, T[i], p[i],
+                                      rho[i], coeffs)
+            if deps > 0.0:
+                f = y / seq if seq > 0.0 else 0.0
+                for c in range(nc):
+                    s[i, c] *= f
+                eps_p[i] += deps
+                rate_p_out[i] = deps / dt if dt > 0.0 else 0.0
+                wp[i] += y * deps / rho[i]
+                seq_new = y
+                if seq_new > 0.0:
+                    ef = fail_fn(-p[i] / seq_new, rate, T[i], coeffs)
+                    if ef < math.inf:
+                        damage[i] += deps / ef if ef > 0.0 else 1.0
+            if frac_stress < math.inf and damage[i] < 1.0:
+                if max_principal(s[i], p[i], dim) >= frac_stress:
+                    damage[i] = 1.0
+            if damage[i] >= 1.0:
                 damage[i] = 1.0
-        if damage[i] >= 1.0:
-            damage[i] = 1.0
-            for c in range(nc):
-                s[i, c] = 0.0
-            code_out[i] = 2
-        elif eps_p[i] > 0.0:
-            code_out[i] = 1
-        else:
-            code_out[i] = 0
+                for c in range(nc):
+                    s[i, c] = 0.0
+                code_out[i] = 2
+            elif eps_p[i] > 0.0:
+                code_out[i] = 1
+            else:
+                code_out[i] = 0
 
 
 # ---------------------------------------------------------------------------------------
@@ -943,7 +946,7 @@ class TensorSolidStage(SolidStageBase):
             shear, flow, _, coeffs, _ = self.model_kernels(model)
             if model is None:
                 coeffs = np.array([0.0, 0.0])
-            specialize(_tensor_particle_pass, shear_fn=shear, flow_fn=flow)(
+            specialize(_tensor_particle_pass, parallel=True, shear_fn=shear, flow_fn=flow)(
                 sl.start, sl.stop, float(ctx.dt), st.extra["S"], lg, bm, st.rho, st.p, st.T,
                 st.phase, st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim,
                 nc, coeffs, opts.kernel_correction == "full", self.plastic_rate(model),
@@ -1031,7 +1034,7 @@ class TensorSolidStage(SolidStageBase):
             if model is None:
                 x["S"][sl] = 0.0
                 continue
-            specialize(_tensor_return, shear_fn=shear, fail_fn=fail,
+            specialize(_tensor_return, parallel=True, shear_fn=shear, fail_fn=fail,
                        return_fn=return_function(flow))(
                 sl.start, sl.stop, float(dt), self.plastic_rate(model), x["S"], x["eps_p"],
                 x["eps_rate"], x["damage"], x["plastic_work"], st.rho, st.p, st.T, st.phase,
