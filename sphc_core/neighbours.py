@@ -780,10 +780,10 @@ def _compact_serial(cand_offsets, kept, offsets, indices):
 
 
 @njit
-def _moved_out_of_skin(x, h, x0, h0, active, half_support, skin):
+def _moved_out_of_skin(x, h, x0, h0, budget, active, half_support):
     """True when some active particle may have a neighbour outside its candidates: moved
-    by d and grown by dh with d + s/2 dh above its share s/2 skin h0 of the skin (a pair
-    of candidates stays one while both stay within their shares; 1e-9 h0 covers round-off)."""
+    by d and grown by dh with d + s/2 dh above its share ``budget`` of the skin (a pair of
+    candidates stays one while both stay within their shares; 1e-9 h0 covers round-off)."""
     n, dim = x.shape
     for i in range(n):
         if not active[i]:
@@ -792,8 +792,8 @@ def _moved_out_of_skin(x, h, x0, h0, active, half_support, skin):
         for d in range(dim):
             dd = x[i, d] - x0[i, d]
             d2 += dd * dd
-        budget = half_support * (skin * h0[i] - (h[i] - h0[i])) - 1e-9 * h0[i]
-        if budget < 0.0 or d2 > budget * budget:
+        left = budget[i] - half_support * (h[i] - h0[i]) - 1e-9 * h0[i]
+        if left < 0.0 or d2 > left * left:
             return True
     return False
 
@@ -801,17 +801,20 @@ def _moved_out_of_skin(x, h, x0, h0, active, half_support, skin):
 class SkinNeighbourSearch:
     """``find_neighbours`` result at every step, with the tree search run only every few.
 
-    The tree search finds candidate lists with h inflated by ``1 + skin``; every call
-    filters them to the exact lists, ``|x_i - x_j| < support (h_i + h_j) / 2`` by the same
-    floating-point expression, order and ascending rows as ``find_neighbours`` (bit for bit
-    the same lists). The candidates are searched again only when ``stale`` says a particle
-    may have left them: it moved by d and its h grew by dh with d + support/2 dh more than
-    support/2 skin h (its share of the skin, measured from the last search), or the set
-    of particles or of active ones changed. ``skin = 0`` searches every step.
+    The tree search finds candidate lists with each h_i inflated to a search length
+    ``search_h`` = h_i (1 + skin) + (2 / support) m_i, m_i a displacement the caller expects
+    particle i to make before the next search (e.g. a few steps at its speed: fast debris
+    then does not force a search every step); every call filters the candidates to the
+    exact lists, ``|x_i - x_j| < support (h_i + h_j) / 2`` by the same floating-point
+    expression, order and ascending rows as ``find_neighbours`` (bit for bit the same
+    lists). The candidates are searched again only when ``stale`` says a particle may have
+    left them: it moved by d and its h grew by dh with d + support/2 dh more than its share
+    support/2 (search_h - h) of the skin, measured from the last search, or the set of
+    particles or of active ones changed. ``skin = 0`` searches every step.
 
     The caller owns everything beyond the particles of the search (ghosts): it asks
     ``stale`` about the real particles, and when that is true makes its extended set with
-    the inflated reach (``reach_factor``) and calls ``rebuild``.
+    the reach of the search lengths and calls ``rebuild``.
     """
 
     def __init__(self, support: float, skin: float):
@@ -822,12 +825,17 @@ class SkinNeighbourSearch:
         self.searches = 0
         self.calls = 0
         self._cand: NeighbourList | None = None
-        self._x0 = self._h0 = self._active0 = None
+        self._x0 = self._h0 = self._budget = self._active0 = None
 
-    @property
-    def reach_factor(self) -> float:
-        """How much further than the kernel support the candidates reach."""
-        return 1.0 + self.skin
+    def search_h(self, h: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
+        """The search length of each particle (m): h (1 + skin) + (2 / support) motion;
+        h itself when skin = 0."""
+        if self.skin == 0.0:
+            return h
+        hs = h * (1.0 + self.skin)
+        if motion is not None:
+            hs = hs + (2.0 / self.support) * motion
+        return hs
 
     def invalidate(self) -> None:
         """Forget the candidates (after particles were moved or edited by hand)."""
@@ -839,16 +847,17 @@ class SkinNeighbourSearch:
             return True
         if not np.array_equal(active, self._active0):
             return True
-        return bool(_moved_out_of_skin(x, h, self._x0, self._h0, active, 0.5 * self.support,
-                                       self.skin))
+        return bool(_moved_out_of_skin(x, h, self._x0, self._h0, self._budget, active,
+                                       0.5 * self.support))
 
-    def rebuild(self, xe: np.ndarray, he: np.ndarray, active_e, x: np.ndarray, h: np.ndarray,
-                active: np.ndarray) -> None:
-        """Search the candidates of the extended set (xe, he, active_e: real particles
-        first, then ghosts made with ``reach_factor`` times the reach) and remember the
-        real particles' x, h, active."""
-        self._cand = find_neighbours(xe, he * self.reach_factor, self.support, active_e)
+    def rebuild(self, xe: np.ndarray, hse: np.ndarray, active_e, x: np.ndarray, h: np.ndarray,
+                hs: np.ndarray, active: np.ndarray) -> None:
+        """Search the candidates of the extended set (xe; hse, the search lengths; active_e:
+        real particles first, then ghosts made with the reach of the search lengths) and
+        remember the real particles' x, h, search lengths hs and active."""
+        self._cand = find_neighbours(xe, hse, self.support, active_e)
         self._x0, self._h0, self._active0 = x.copy(), h.copy(), active.copy()
+        self._budget = 0.5 * self.support * (hs - h)
         self.searches += 1
 
     def lists(self, xe: np.ndarray, he: np.ndarray) -> NeighbourList:

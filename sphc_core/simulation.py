@@ -204,6 +204,11 @@ def _deposit_energy(deck: Deck, st: ParticleState, models: Models) -> None:
         st.e += src.energy * w / np.sum(st.m * w)
 
 
+#: the candidate neighbour lists reach this many steps of each particle's flight further
+#: (at its speed and the current dt), besides the skin (``sph.neighbour_skin``)
+SEARCH_STEPS_AHEAD = 8
+
+
 @dataclass
 class Simulation:
     """One run: a deck, its models and the particle state."""
@@ -340,7 +345,10 @@ class Simulation:
         search = self.neighbour_search
         stale = search.stale(x, h, st.active)
         if stale:
-            self._ghost_plan = (plan_ghosts(self.boundaries, x, search.reach_factor * self._reach(h))
+            # the candidates also cover a few steps of each particle's flight
+            motion = SEARCH_STEPS_AHEAD * st.dt * np.sqrt((v * v).sum(axis=1))
+            hs = search.search_h(h, motion)
+            self._ghost_plan = (plan_ghosts(self.boundaries, x, self._reach(hs))
                                 if self.boundaries else None)
         plan = self._ghost_plan
         if plan is not None:
@@ -356,7 +364,7 @@ class Simulation:
             active = None if src is None else st.active[src]
             if src is None and not st.active.all():
                 active = st.active
-            search.rebuild(xe, he, active, x, h, st.active)
+            search.rebuild(xe, hs if src is None else hs[src], active, x, h, hs, st.active)
         return search.lists(xe, he), xe, ve, src
 
     def _ext(self, arr, src):

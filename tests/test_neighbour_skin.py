@@ -20,26 +20,31 @@ from .test_neighbours import FAST, assert_same_lists, particle_sets
 
 @settings(FAST, max_examples=60)
 @given(particle_sets(max_n=150), st.sampled_from([0.1, 0.3, 1.0]),
-       st.floats(0.0, 1.6), st.floats(-0.3, 0.4), st.integers(0, 2**32 - 1))
-def test_lists_are_exact_whether_stale_or_not(case, skin, move, grow, seed):
-    """Move every particle by up to ``move`` times its share of the skin and change its h
-    by up to ``grow`` of the skin: when the search says the candidates are still good,
-    the filtered lists equal a fresh search; when not, they do after a rebuild."""
+       st.floats(0.0, 1.6), st.floats(-0.3, 0.4), st.sampled_from([0.0, 0.5, 3.0]),
+       st.integers(0, 2**32 - 1))
+def test_lists_are_exact_whether_stale_or_not(case, skin, move, grow, flight, seed):
+    """Give some particles an expected flight (a motion margin of up to ``flight`` h), move
+    every particle by up to ``move`` times its share of the skin and change its h by up to
+    ``grow`` of the skin: when the search says the candidates are still good, the filtered
+    lists equal a fresh search; when not, they do after a rebuild."""
     x0, h0, support, active, _ = case
     n, dim = x0.shape
     act = np.ones(n, dtype=bool) if active is None else active
+    rng = np.random.default_rng(seed)
     search = SkinNeighbourSearch(support, skin)
     assert search.stale(x0, h0, act)
-    search.rebuild(x0, h0, active, x0, h0, act)
+    motion = flight * h0 * (rng.random(n) < 0.3)
+    hs0 = search.search_h(h0, motion)
+    search.rebuild(x0, hs0, active, x0, h0, hs0, act)
     assert_same_lists(search.lists(x0, h0), find_neighbours(x0, h0, support, active))
-    rng = np.random.default_rng(seed)
-    share = 0.5 * support * skin * h0
+    share = 0.5 * support * (hs0 - h0)
     step = rng.normal(size=(n, dim))
     step *= (rng.random(n) * move * share / np.maximum(np.linalg.norm(step, axis=1), 1e-300))[:, None]
     x = x0 + step
     h = h0 * (1.0 + grow * skin * rng.random(n))
     if search.stale(x, h, act):
-        search.rebuild(x, h, active, x, h, act)
+        hs = search.search_h(h)
+        search.rebuild(x, hs, active, x, h, hs, act)
     assert_same_lists(search.lists(x, h), find_neighbours(x, h, support, active))
 
 
@@ -48,11 +53,18 @@ def test_stale_once_one_particle_leaves_its_share():
     x0, h0 = rng.random((200, 2)), np.full(200, 0.05)
     act = np.ones(200, dtype=bool)
     search = SkinNeighbourSearch(2.0, 0.3)
-    search.rebuild(x0, h0, None, x0, h0, act)
+    motion = np.zeros(200)
+    motion[9] = 0.02  # particle 9 is expected to fly 0.02
+    hs0 = search.search_h(h0, motion)
+    search.rebuild(x0, hs0, None, x0, h0, hs0, act)
     x = x0.copy()
     x[:, 0] += 0.9 * 0.3 * 0.05  # everyone within its share (0.015)
+    x[9, 1] += 0.015  # and 9 within its own (0.035)
     assert not search.stale(x, h0, act)
-    x[7, 1] += 0.01  # one particle beyond it
+    x[9, 1] += 0.02  # now 0.0375 from its start
+    assert search.stale(x, h0, act)
+    x[9, 1] -= 0.02
+    x[7, 1] += 0.01  # one particle beyond its share
     assert search.stale(x, h0, act)
     assert not search.stale(x0, h0, act)
     h = h0.copy()
@@ -63,6 +75,7 @@ def test_stale_once_one_particle_leaves_its_share():
     assert search.stale(x0, h0, act2)
     with pytest.raises(ValueError, match="skin"):
         SkinNeighbourSearch(2.0, -0.1)
+    assert SkinNeighbourSearch(2.0, 0.0).search_h(h0, motion) is h0
 
 
 def with_skin(deck, skin):
