@@ -487,19 +487,25 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_rea
 # ---------------------------------------------------------------------------------------
 
 
-def ghost_images(sim: Simulation, xe: np.ndarray, src: np.ndarray | None
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def ghost_images(sim: Simulation, xe: np.ndarray, src: np.ndarray | None, *,
+                 codes: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """(sign (G, 3), code (G,)) of the boundary ghosts in ``xe[n:]``.
 
     sign[g, a] = -1 where the ghost is a mirror image across a wall normal to axis a (a
-    tensor component T_ab of the ghost is s_a s_b T_ab of its source). code encodes the
-    image per axis (0 none, 1 lower wall, 2 upper wall, 3 periodic +, 4 periodic -) in
-    base 5; (source, code) identifies a ghost across neighbour-list rebuilds."""
+    tensor component T_ab of the ghost is s_a s_b T_ab of its source): the vector flips of
+    the simulation's ghosts. code encodes the image per axis (0 none, 1 lower wall, 2
+    upper wall, 3 periodic +, 4 periodic -) in base 5; (source, code) identifies a ghost
+    across neighbour-list rebuilds. ``codes=False`` skips the codes (empty)."""
     n = sim.state.n
     if src is None or xe.shape[0] == n:
         return np.ones((0, 3)), np.zeros(0, dtype=np.int64)
     g = xe.shape[0] - n
     dim = xe.shape[1]
+    flip = getattr(sim, "_ghost_flip", None)
+    if not codes and flip is not None and flip.shape == (g, dim):
+        sign = np.ones((g, 3))
+        sign[:, :dim] = flip
+        return sign, np.zeros(0, dtype=np.int64)
     sign = np.ones((g, 3))
     code = np.zeros(g, dtype=np.int64)
     xs = xe[src[n:]]
@@ -531,11 +537,20 @@ def extend_tensor(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray) -> 
     """(n, 3, 3) per-particle tensors extended to the ghosts with mirror parity."""
     if src is None:
         return arr
-    n = arr.shape[0]
-    ext = arr[src]
-    if sign.shape[0]:
-        ext[n:] *= sign[:, :, None] * sign[:, None, :]
+    ext = np.empty((src.shape[0], 3, 3))
+    _extend_tensor(arr, src, sign, ext)
     return ext
+
+
+@njit
+def _extend_tensor(arr, src, sign, out):
+    n = arr.shape[0]
+    out[:n] = arr
+    for g in range(src.shape[0] - n):
+        j = src[n + g]
+        for a in range(3):
+            for b in range(3):
+                out[n + g, a, b] = arr[j, a, b] * (sign[g, a] * sign[g, b])
 
 
 def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
@@ -960,7 +975,7 @@ class TensorSolidStage(SolidStageBase):
             s_trial[inactive] = st.extra["S"][inactive]
             st.extra["dSdt"][inactive] = 0.0
         st.extra["S"][:] = s_trial
-        sign, _ = ghost_images(sim, ctx.xe, ctx.src)
+        sign, _ = ghost_images(sim, ctx.xe, ctx.src, codes=False)
         self._pm = extend_tensor(pm, ctx.src, sign)
         self._rm = extend_tensor(rm, ctx.src, sign)
         self._use_as = bool(opts.artificial_stress > 0.0 and np.any(rm != 0.0))
