@@ -195,6 +195,13 @@ class SPHOptions(DeckModel):
         description="floor on h as a fraction of each particle's initial h (0: none), as LS-DYNA's "
                     "HMIN: keeps rings that thin far from the axis, and strongly stretched "
                     "material, from dictating the time step")
+    h_growth_limit: Dimensionless | None = Field(
+        None, gt=0.0, le=10.0,
+        description="largest relative growth of h in one step (None: none). A particle whose "
+                    "last neighbour leaves its reach has only its own term in the density "
+                    "sum, and its h jumps by 1.78 (2-D) in one step and back when the "
+                    "neighbour returns; a limit such as 0.1 damps that flicker (opt-in until "
+                    "its effect on results is checked; docs/impact.md, session 8)")
     axis_clearance: Dimensionless = Field(
         0.25, ge=0.0, le=0.5,
         description="cylindrical runs: a ring's centre is kept at least this many of its h "

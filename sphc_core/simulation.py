@@ -579,8 +579,12 @@ class Simulation:
 
     def _update_h(self) -> None:
         st = self.state
+        growth = self.deck.sph.h_growth_limit
+        h_old = st.h.copy() if growth is not None else None
         smoothing_length_from_density(self.density_mass(), st.rho, self.deck.sph.h_factor,
                                       st.dim, st.n, st.h)
+        if growth is not None:
+            np.minimum(st.h, (1.0 + growth) * h_old, out=st.h)
         floor = st.extra.get("h_floor")
         if floor is not None:
             np.maximum(st.h, floor, out=st.h)
