@@ -130,70 +130,65 @@ def reference_es(x, rho0, k0, s1, alpha_c, x_cap, e_s):
     return p, dp_deta / (x * x) / rho0, e_s, p / (rho0 * rho0 * x * x)
 
 
+@njit_inline
+def _hermite_cell(u, u0, du, n):
+    """Where u lies on the uniform grid u0 + i du of n nodes: (0, 0, d) below the first
+    node, (1, n - 1, d) above the last (d = u minus that node), (2, k, 0) on node k, or
+    (3, i, t) inside cell i at t in (0, 1)."""
+    s = (u - u0) / du
+    if s <= 0.0:
+        return 0, 0, u - u0
+    if s >= n - 1:
+        return 1, n - 1, u - (u0 + (n - 1) * du)
+    nearest = np.floor(s + 0.5)
+    if abs(s - nearest) < 1e-9:
+        # on a node (e.g. the reference state x = 1): its exact value, so that
+        # P(rho0, E0) = 0 holds to the last bit instead of to round-off in s
+        return 2, int(nearest), 0.0
+    i = int(s)
+    if i > n - 2:
+        i = n - 2
+    return 3, i, s - i
+
+
+@njit_inline
+def _hermite_value(i, t, du, f, df):
+    t2 = t * t
+    t3 = t2 * t
+    return ((2.0 * t3 - 3.0 * t2 + 1.0) * f[i] + ((t3 - 2.0 * t2 + t) * du) * df[i]
+            + (-2.0 * t3 + 3.0 * t2) * f[i + 1] + ((t3 - t2) * du) * df[i + 1])
+
+
 @njit
 def hermite(u, u0, du, f, df):
     """Cubic Hermite interpolation on a uniform grid; linear extrapolation outside.
 
     f, df: values and derivatives d f/du at nodes u0 + i du. Returns (f(u), df/du(u)).
     """
-    n = f.shape[0]
-    s = (u - u0) / du
-    if s <= 0.0:
-        return f[0] + df[0] * (u - u0), df[0]
-    if s >= n - 1:
-        return f[n - 1] + df[n - 1] * (u - (u0 + (n - 1) * du)), df[n - 1]
-    nearest = np.floor(s + 0.5)
-    if abs(s - nearest) < 1e-9:
-        # on a node (e.g. the reference state x = 1): return its exact value, so that
-        # P(rho0, E0) = 0 holds to the last bit instead of to round-off in s
-        k = int(nearest)
-        return f[k], df[k]
-    i = int(s)
-    if i > n - 2:
-        i = n - 2
-    t = s - i
+    case, i, t = _hermite_cell(u, u0, du, f.shape[0])
+    if case <= 1:
+        return f[i] + df[i] * t, df[i]
+    if case == 2:
+        return f[i], df[i]
     t2 = t * t
-    t3 = t2 * t
-    h00 = 2.0 * t3 - 3.0 * t2 + 1.0
-    h10 = t3 - 2.0 * t2 + t
-    h01 = -2.0 * t3 + 3.0 * t2
-    h11 = t3 - t2
-    val = h00 * f[i] + h10 * du * df[i] + h01 * f[i + 1] + h11 * du * df[i + 1]
     d00 = (6.0 * t2 - 6.0 * t) / du
     d10 = 3.0 * t2 - 4.0 * t + 1.0
     d01 = (-6.0 * t2 + 6.0 * t) / du
     d11 = 3.0 * t2 - 2.0 * t
     dval = d00 * f[i] + d10 * df[i] + d01 * f[i + 1] + d11 * df[i + 1]
-    return val, dval
+    return _hermite_value(i, t, du, f, df), dval
 
 
 @njit_inline
 def hermite2(u, u0, du, f, df, g, dg):
     """Values of two tables on the same grid at the same u: (f(u), g(u)), each as
-    :func:`hermite` gives it, with the cell and the basis weights found once."""
-    n = f.shape[0]
-    s = (u - u0) / du
-    if s <= 0.0:
-        return f[0] + df[0] * (u - u0), g[0] + dg[0] * (u - u0)
-    if s >= n - 1:
-        d = u - (u0 + (n - 1) * du)
-        return f[n - 1] + df[n - 1] * d, g[n - 1] + dg[n - 1] * d
-    nearest = np.floor(s + 0.5)
-    if abs(s - nearest) < 1e-9:
-        k = int(nearest)
-        return f[k], g[k]
-    i = int(s)
-    if i > n - 2:
-        i = n - 2
-    t = s - i
-    t2 = t * t
-    t3 = t2 * t
-    h00 = 2.0 * t3 - 3.0 * t2 + 1.0
-    h10 = (t3 - 2.0 * t2 + t) * du
-    h01 = -2.0 * t3 + 3.0 * t2
-    h11 = (t3 - t2) * du
-    return (h00 * f[i] + h10 * df[i] + h01 * f[i + 1] + h11 * df[i + 1],
-            h00 * g[i] + h10 * dg[i] + h01 * g[i + 1] + h11 * dg[i + 1])
+    :func:`hermite` gives it, with the cell found once."""
+    case, i, t = _hermite_cell(u, u0, du, f.shape[0])
+    if case <= 1:
+        return f[i] + df[i] * t, g[i] + dg[i] * t
+    if case == 2:
+        return f[i], g[i]
+    return _hermite_value(i, t, du, f, df), _hermite_value(i, t, du, g, dg)
 
 
 @njit_inline
