@@ -54,15 +54,8 @@ class GhostPlan:
             cx = np.concatenate(all_x)
             cv = np.concatenate(all_v)
             for parents, ax, kind, value in batch:
-                gx = cx[parents].copy()
-                gvel = cv[parents].copy()
-                if kind == "shift":
-                    gx[:, ax] += value
-                else:
-                    gx[:, ax] = 2.0 * value - gx[:, ax]
-                    gvel[:, ax] = -gvel[:, ax]
-                all_x.append(gx)
-                all_v.append(gvel)
+                all_x.append(_image_positions(cx, parents, ax, kind, value))
+                all_v.append(_image_vectors(cv, parents, ax, kind))
         n = self.n_real
         return Ghosts(source=self.source, x=np.concatenate(all_x)[n:],
                       v=np.concatenate(all_v)[n:], flip=self.flip)
@@ -93,20 +86,32 @@ def plan_ghosts(boundaries, x: np.ndarray, reach: float) -> GhostPlan:
                           for wall in (b.lower, b.upper) if wall is not None]
         for sel, kind, value in selections:
             parents = np.flatnonzero(sel)
-            gx = cx[parents].copy()
-            gf = cf[parents].copy()
-            if kind == "shift":
-                gx[:, ax] += value
-            else:
-                gx[:, ax] = 2.0 * value - gx[:, ax]
-                gf[:, ax] = -gf[:, ax]
             batch.append((parents, ax, kind, value))
             all_src.append(cs[parents])
-            all_x.append(gx)
-            all_f.append(gf)
+            all_x.append(_image_positions(cx, parents, ax, kind, value))
+            all_f.append(_image_vectors(cf, parents, ax, kind))
         batches.append(tuple(batch))
     return GhostPlan(n_real=n, batches=tuple(batches), source=np.concatenate(all_src)[n:],
                      flip=np.concatenate(all_f)[n:])
+
+
+def _image_positions(cx, parents, ax: int, kind: str, value: float) -> np.ndarray:
+    """Positions of the images of rows ``parents``: shifted by a period, or mirrored."""
+    gx = cx[parents].copy()
+    if kind == "shift":
+        gx[:, ax] += value
+    else:
+        gx[:, ax] = 2.0 * value - gx[:, ax]
+    return gx
+
+
+def _image_vectors(cv, parents, ax: int, kind: str) -> np.ndarray:
+    """Vectors (velocities, flips) of the images: the normal component reversed across a
+    mirror."""
+    gv = cv[parents].copy()
+    if kind == "mirror":
+        gv[:, ax] = -gv[:, ax]
+    return gv
 
 
 def make_ghosts(boundaries, x: np.ndarray, v: np.ndarray, reach: float) -> Ghosts:
