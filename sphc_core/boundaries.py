@@ -43,6 +43,9 @@ class GhostPlan:
     batches: tuple
     source: np.ndarray  # int64 (G,)
     flip: np.ndarray  # (G, dim), +-1
+    #: (G,) int64: the image per axis a (0 none, 1 lower wall, 2 upper wall, 3 periodic
+    #: image at +period, 4 at -period) as sum code_a 5^a; (source, code) names a ghost
+    code: np.ndarray
 
     @property
     def n(self) -> int:
@@ -68,6 +71,7 @@ def plan_ghosts(boundaries, x: np.ndarray, reach: float) -> GhostPlan:
     directions are filled."""
     n, dim = x.shape
     all_src, all_x, all_f = [np.arange(n, dtype=np.int64)], [x], [np.ones_like(x)]
+    all_code = [np.zeros(n, dtype=np.int64)]
     batches = []
     for b in boundaries:
         ax = _AXES[b.axis]
@@ -76,23 +80,25 @@ def plan_ghosts(boundaries, x: np.ndarray, reach: float) -> GhostPlan:
         cx = np.concatenate(all_x)
         cs = np.concatenate(all_src)
         cf = np.concatenate(all_f)
+        cc = np.concatenate(all_code)
         batch = []
         if b.kind == "periodic":
             length = b.upper - b.lower
-            selections = [(cx[:, ax] < b.lower + reach, "shift", length),
-                          (cx[:, ax] > b.upper - reach, "shift", -length)]
+            selections = [(cx[:, ax] < b.lower + reach, "shift", length, 3),
+                          (cx[:, ax] > b.upper - reach, "shift", -length, 4)]
         else:
-            selections = [(np.abs(cx[:, ax] - wall) < reach, "mirror", wall)
-                          for wall in (b.lower, b.upper) if wall is not None]
-        for sel, kind, value in selections:
+            selections = [(np.abs(cx[:, ax] - wall) < reach, "mirror", wall, c)
+                          for wall, c in ((b.lower, 1), (b.upper, 2)) if wall is not None]
+        for sel, kind, value, c in selections:
             parents = np.flatnonzero(sel)
             batch.append((parents, ax, kind, value))
             all_src.append(cs[parents])
+            all_code.append(cc[parents] + c * 5**ax)
             all_x.append(_image_positions(cx, parents, ax, kind, value))
             all_f.append(_image_vectors(cf, parents, ax, kind))
         batches.append(tuple(batch))
     return GhostPlan(n_real=n, batches=tuple(batches), source=np.concatenate(all_src)[n:],
-                     flip=np.concatenate(all_f)[n:])
+                     flip=np.concatenate(all_f)[n:], code=np.concatenate(all_code)[n:])
 
 
 def _image_positions(cx, parents, ax: int, kind: str, value: float) -> np.ndarray:

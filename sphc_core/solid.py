@@ -487,50 +487,23 @@ def corrected_velocity_gradient(x, v, ma, mb, rinv, rho, h, offsets, nbrs, n_rea
 # ---------------------------------------------------------------------------------------
 
 
-def ghost_images(sim: Simulation, xe: np.ndarray, src: np.ndarray | None, *,
-                 codes: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """(sign (G, 3), code (G,)) of the boundary ghosts in ``xe[n:]``.
+def ghost_images(sim: Simulation, xe: np.ndarray, src: np.ndarray | None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """(sign (G, 3), code (G,)) of the boundary ghosts in ``xe[n:]``, from the simulation's
+    ghost plan (``boundaries.GhostPlan``).
 
     sign[g, a] = -1 where the ghost is a mirror image across a wall normal to axis a (a
-    tensor component T_ab of the ghost is s_a s_b T_ab of its source): the vector flips of
-    the simulation's ghosts. code encodes the image per axis (0 none, 1 lower wall, 2
-    upper wall, 3 periodic +, 4 periodic -) in base 5; (source, code) identifies a ghost
-    across neighbour-list rebuilds. ``codes=False`` skips the codes (empty)."""
+    tensor component T_ab of the ghost is s_a s_b T_ab of its source). code encodes the
+    image per axis (0 none, 1 lower wall, 2 upper wall, 3 periodic +, 4 periodic -) in
+    base 5; (source, code) identifies a ghost across neighbour-list rebuilds."""
     n = sim.state.n
     if src is None or xe.shape[0] == n:
         return np.ones((0, 3)), np.zeros(0, dtype=np.int64)
-    g = xe.shape[0] - n
+    plan = sim._ghost_plan
     dim = xe.shape[1]
-    flip = getattr(sim, "_ghost_flip", None)
-    if not codes and flip is not None and flip.shape == (g, dim):
-        sign = np.ones((g, 3))
-        sign[:, :dim] = flip
-        return sign, np.zeros(0, dtype=np.int64)
-    sign = np.ones((g, 3))
-    code = np.zeros(g, dtype=np.int64)
-    xs = xe[src[n:]]
-    xg = xe[n:]
-    boundaries = getattr(sim, "boundaries", sim.deck.boundaries)
-    axes = {"x": 0, "y": 1, "z": 2}
-    scale = 1e-9 * (np.abs(xe).max() + 1e-300)
-    for ax in range(dim):
-        dx = xg[:, ax] - xs[:, ax]
-        moved = np.abs(dx) > scale
-        c = np.zeros(g, dtype=np.int64)
-        for b in boundaries:
-            if axes[b.axis] != ax or b.kind != "wall":
-                continue
-            for wall, cw in ((b.lower, 1), (b.upper, 2)):
-                if wall is None:
-                    continue
-                hit = moved & (c == 0) & (np.abs(xg[:, ax] + xs[:, ax] - 2.0 * wall) <= scale)
-                c[hit] = cw
-        periodic = moved & (c == 0)
-        c[periodic & (dx > 0)] = 3
-        c[periodic & (dx < 0)] = 4
-        sign[(c == 1) | (c == 2), ax] = -1.0
-        code += c * 5**ax
-    return sign, code
+    sign = np.ones((plan.n, 3))
+    sign[:, :dim] = plan.flip
+    return sign, plan.code
 
 
 def extend_tensor(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray) -> np.ndarray:
@@ -975,7 +948,7 @@ class TensorSolidStage(SolidStageBase):
             s_trial[inactive] = st.extra["S"][inactive]
             st.extra["dSdt"][inactive] = 0.0
         st.extra["S"][:] = s_trial
-        sign, _ = ghost_images(sim, ctx.xe, ctx.src, codes=False)
+        sign, _ = ghost_images(sim, ctx.xe, ctx.src)
         self._pm = extend_tensor(pm, ctx.src, sign)
         self._rm = extend_tensor(rm, ctx.src, sign)
         self._use_as = bool(opts.artificial_stress > 0.0 and np.any(rm != 0.0))

@@ -127,3 +127,35 @@ def test_a_run_with_a_skin_is_the_run_without(name, deck, steps):
     print(f"{name}: {search.searches} searches in {search.calls} calls")
     assert plain.neighbour_search.searches == plain.neighbour_search.calls
     assert search.searches < 0.5 * search.calls, "the skin must save searches"
+
+
+def test_ghost_plan_codes_and_flips_say_how_each_image_was_made():
+    """Each ghost's code (per axis: 1/2 mirror at the lower/upper wall, 3/4 periodic image
+    at +/- the period) and flips must reproduce its position from its source, corners
+    (images of images) included; these name ghosts for the stress points across searches."""
+    from sphc_core.boundaries import plan_ghosts
+    from sphc_core.deck import Boundary
+
+    boundaries = [Boundary(kind="periodic", axis="x", lower=0.0, upper=1.0),
+                  Boundary(kind="wall", axis="y", lower=0.0, upper=2.0)]
+    rng = np.random.default_rng(3)
+    x = rng.random((400, 2)) * [1.0, 2.0]
+    v = rng.normal(size=(400, 2))
+    plan = plan_ghosts(boundaries, x, 0.15)
+    g = plan.apply(x, v)
+    assert plan.n > 0 and np.any(plan.code >= 5 * 1 + 3)  # some corner images
+    xs = x[plan.source]
+    for ax, (lo, hi, period) in enumerate([(0.0, 1.0, 1.0), (0.0, 2.0, None)]):
+        c = (plan.code // 5**ax) % 5
+        expected = xs[:, ax].copy()
+        expected[c == 1] = 2 * lo - xs[c == 1, ax]
+        expected[c == 2] = 2 * hi - xs[c == 2, ax]
+        if period is not None:
+            expected[c == 3] += period
+            expected[c == 4] -= period
+        np.testing.assert_allclose(g.x[:, ax], expected, rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(g.flip[:, ax], np.where((c == 1) | (c == 2), -1.0, 1.0))
+        np.testing.assert_array_equal(g.v[:, ax], v[plan.source, ax] * g.flip[:, ax])
+    # (source, code) names each ghost once
+    names = plan.source * 25 + plan.code
+    assert np.unique(names).size == plan.n
