@@ -226,6 +226,8 @@ class Simulation:
         for stage in self.stages:
             stage.setup(self)
         self.neighbour_search = SkinNeighbourSearch(self.models.kernel.support, self.deck.sph.neighbour_skin)
+        #: the boundary ghosts behind the current candidate lists (None without boundaries)
+        self.ghost_plan = None
 
     # --- construction -------------------------------------------------------------------
     @classmethod
@@ -348,15 +350,14 @@ class Simulation:
             # the candidates also cover a few steps of each particle's flight
             motion = SEARCH_STEPS_AHEAD * st.dt * np.sqrt((v * v).sum(axis=1))
             hs = search.search_h(h, motion)
-            self._ghost_plan = (plan_ghosts(self.boundaries, x, self._reach(hs))
+            self.ghost_plan = (plan_ghosts(self.boundaries, x, self._reach(hs))
                                 if self.boundaries else None)
-        plan = self._ghost_plan
+        plan = self.ghost_plan
         if plan is not None:
             g = plan.apply(x, v)
             src = np.concatenate([np.arange(st.n), g.source])
             xe = np.concatenate([x, g.x])
             ve = np.concatenate([v, g.v])
-            self._ghost_flip = g.flip
         else:
             src, xe, ve = None, x, v
         he = h if src is None else h[src]
@@ -376,7 +377,7 @@ class Simulation:
         if src is None:
             return arr
         out = arr[src]
-        out[arr.shape[0]:] *= self._ghost_flip
+        out[arr.shape[0]:] *= self.ghost_plan.flip
         return out
 
     def _density(self, nl, xe, src, *velocities) -> np.ndarray | None:
@@ -477,7 +478,8 @@ class Simulation:
         r = st.x[:, 0]
         q = p - s_tt
         if hoop_sum is None:
-            hoop_sum = self.ring_sums(nl, xe, src, st.m * st.rho_corr * q / st.rho**2)[:, 0]
+            w = self.hoop_weights(None, p, s_tt)
+            hoop_sum = self.ring_sums(nl, xe, src, w)[:, 0]
         st.a[:, 0] += hoop_sum / (2.0 * np.pi * r * r)
         st.dedt -= q / st.rho * hoop_rate
 

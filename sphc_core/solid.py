@@ -499,7 +499,7 @@ def ghost_images(sim: Simulation, xe: np.ndarray, src: np.ndarray | None
     n = sim.state.n
     if src is None or xe.shape[0] == n:
         return np.ones((0, 3)), np.zeros(0, dtype=np.int64)
-    plan = sim._ghost_plan
+    plan = sim.ghost_plan
     dim = xe.shape[1]
     sign = np.ones((plan.n, 3))
     sign[:, :dim] = plan.flip
