@@ -7,6 +7,11 @@ import numba
 #: serial kernels (cached on disk so a second run starts in milliseconds)
 njit = numba.njit(cache=True, fastmath=False, nogil=True)
 
+#: small per-particle helpers, inlined at numba IR level into the kernel that calls them. A
+#: call that numba leaves in place costs an atomic reference-count increment and decrement
+#: for every array it passes: for the sphc EOS's solid state, more than its arithmetic
+njit_inline = numba.njit(cache=True, fastmath=False, nogil=True, inline="always")
+
 
 def njit_parallel(func):
     """A kernel that runs its outer ``prange`` over particles on all cores (gather form:

@@ -41,16 +41,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 
-from sphc_core.jit import njit
-
-#: small helpers of the per-particle state, inlined into the kernel that calls them (numba IR
-#: level; options otherwise those of ``sphc_core.jit.njit``). A call that numba leaves in place
-#: costs an atomic reference-count increment and decrement for every array it passes (the
-#: tables, the parameter vector): more than the arithmetic of the sphc EOS's solid state.
-njit_inline = numba.njit(cache=True, fastmath=False, nogil=True, inline="always")
+from sphc_core.jit import njit, njit_inline
 
 #: monatomic ideal-gas Grueneisen parameter, the low-density limit of Gamma
 GAMMA_GAS = 2.0 / 3.0

@@ -44,7 +44,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from sphc_core.interfaces import EquationOfState, ModelParams
-from sphc_core.jit import njit, njit_parallel, prange
+from sphc_core.jit import njit, njit_inline, njit_parallel, prange
 from sphc_core.units import (
     Density,
     Dimensionless,
@@ -57,7 +57,7 @@ from sphc_core.units import (
     Velocity,
 )
 
-from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure, mg_pressure_es, njit_inline
+from ._mg_core import build_reference, gamma_of, isentrope, mg_pressure, mg_pressure_es
 from ._saha import N_A, R_GAS, saha
 
 P_ATM = 101325.0  # Pa, "1 bar" states of the energy ladder are taken at 1 atm
