@@ -255,6 +255,12 @@ class RunControl(DeckModel):
         1e-3, ge=0.0, lt=1.0,
         description="stop with an error when dt falls below this fraction of the largest step "
                     "so far (a blow-up crawls on at ~1e-12 s otherwise); 0: never")
+    step_levels: int = Field(
+        1, ge=1, le=6,
+        description="block time steps: each particle steps with dt, 2 dt, ... or "
+                    "2^(step_levels - 1) dt (the largest its own stable step allows), all in "
+                    "step every 2^(step_levels - 1) dt; 1: every particle takes the smallest "
+                    "stable step (docs/physics.md, 'Block time steps')")
 
 
 class OutputOptions(DeckModel):

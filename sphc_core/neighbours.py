@@ -827,6 +827,11 @@ class SkinNeighbourSearch:
         self._cand: NeighbourList | None = None
         self._x0 = self._h0 = self._budget = self._active0 = None
 
+    @property
+    def candidates(self) -> NeighbourList | None:
+        """The candidate lists of the last ``rebuild`` (a superset of every exact list)."""
+        return self._cand
+
     def search_h(self, h: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         """The search length of each particle (m): h (1 + skin) + (2 / support) motion;
         h itself when skin = 0."""
@@ -860,12 +865,16 @@ class SkinNeighbourSearch:
         self._budget = 0.5 * self.support * (hs - h)
         self.searches += 1
 
-    def lists(self, xe: np.ndarray, he: np.ndarray, rows: int | None = None) -> NeighbourList:
+    def lists(self, xe: np.ndarray, he: np.ndarray, rows: int | None = None,
+              keep: np.ndarray | None = None) -> NeighbourList:
         """The exact neighbour lists of the extended set (same rows as at ``rebuild``);
         with ``rows``, only those of the first ``rows`` (the real particles: the pair
-        loops never read a ghost's own list), the others empty."""
+        loops never read a ghost's own list), the others empty; with ``keep`` (bool, for
+        the first ``len(keep)`` rows) only the rows where it is True."""
         self.calls += 1
         cand = self._cand
+        if keep is not None:
+            cand = rows_subset(cand, keep)
         if self.skin == 0.0:
             return cand
         n = xe.shape[0]
@@ -885,6 +894,50 @@ class SkinNeighbourSearch:
         (_compact_parallel if parallel else _compact_serial)(cand.offsets, kept, offsets[: rows + 1],
                                                               indices)
         return _frozen(offsets, indices)
+
+
+def rows_and_neighbours(nl: NeighbourList, rows: np.ndarray, src: np.ndarray | None
+                        ) -> np.ndarray:
+    """Block time steps: the particles (bool, (len(rows),)) that are in ``rows`` or in the
+    lists of one (ghosts ``j >= len(rows)`` count as their source particle ``src[j]``)."""
+    out = rows.copy()
+    _mark_neighbours(nl.offsets, nl.indices, rows,
+                     np.arange(rows.shape[0]) if src is None else src, out)
+    return out
+
+
+@njit
+def _mark_neighbours(offsets, indices, rows, src, out):
+    for i in range(rows.shape[0]):
+        if rows[i]:
+            for k in range(offsets[i], offsets[i + 1]):
+                out[src[indices[k]]] = True
+
+
+def rows_subset(nl: NeighbourList, keep: np.ndarray) -> NeighbourList:
+    """The lists of the rows ``i < len(keep)`` where ``keep[i]``; every other row empty (the
+    pair loops then skip it). Block time steps: the particles finishing a step."""
+    offsets = np.zeros(nl.offsets.shape[0], dtype=np.int64)
+    _subset_counts(nl.offsets, keep, offsets)
+    indices = np.empty(int(offsets[-1]), dtype=nl.indices.dtype)
+    _subset_copy(nl.offsets, nl.indices, keep, offsets, indices)
+    return _frozen(offsets, indices)
+
+
+@njit
+def _subset_counts(offsets, keep, out):
+    for i in range(offsets.shape[0] - 1):
+        k = offsets[i + 1] - offsets[i] if i < keep.shape[0] and keep[i] else 0
+        out[i + 1] = out[i] + k
+
+
+@njit
+def _subset_copy(offsets, indices, keep, new_offsets, out):
+    for i in range(keep.shape[0]):
+        if keep[i]:
+            o = new_offsets[i]
+            for k in range(offsets[i], offsets[i + 1]):
+                out[o + k - offsets[i]] = indices[k]
 
 
 # --------------------------------------------------------------------------------------

@@ -93,6 +93,9 @@ def run(sim: Simulation, out_dir: str | Path | None = None, *, progress: bool = 
                                 extra_meta={"h_floor": ("m", "smallest h allowed (sph.h_min)"),
                                             "rho_resid": ("kg/m^3", "quiet-start last-bit "
                                                           "density residual (sph.py)"),
+                                            "step_ticks": ("1", "block time steps: the "
+                                                           "particle's next step in units of "
+                                                           "dt (run.step_levels)"),
                                             **{k: v for stage in sim.stages
                                                for k, v in stage.extra_meta.items()}})
     written: list[Path] = []

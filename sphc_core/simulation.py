@@ -24,8 +24,16 @@ from .deck import Boundary, Deck, MaterialSpec, deck_to_yaml
 from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
-from .neighbours import SkinNeighbourSearch
-from .sph import density_loop, hydro_loop, pair_length, ring_loop, smoothing_length_from_density, sums_loop
+from .neighbours import SkinNeighbourSearch, rows_and_neighbours, rows_subset
+from .sph import (
+    density_loop,
+    hydro_loop,
+    limit_step_ratio,
+    pair_length,
+    ring_loop,
+    smoothing_length_from_density,
+    sums_loop,
+)
 from .stages import EvalContext, Stage
 from .state import ParticleState, active_index
 from .units import fields_to_si
@@ -204,6 +212,33 @@ def _deposit_energy(deck: Deck, st: ParticleState, models: Models) -> None:
         st.e += src.energy * w / np.sum(st.m * w)
 
 
+def _rows(per_particle, like: np.ndarray):
+    """A per-particle factor (a float, or (n,)) shaped to multiply ``like`` row by row."""
+    if np.ndim(per_particle) == 0:
+        return per_particle
+    return per_particle.reshape((-1,) + (1,) * (like.ndim - 1))
+
+
+def _kick(owner, name: str, base: np.ndarray, half, rate: np.ndarray, rows) -> None:
+    """owner.name = base + half rate (a closing kick), on ``rows`` only if given."""
+    if rows is None:
+        value = base + _rows(half, rate) * rate
+        if isinstance(owner, dict):
+            owner[name] = value
+        else:
+            setattr(owner, name, value)
+        return
+    target = owner[name] if isinstance(owner, dict) else getattr(owner, name)
+    target[rows] = base[rows] + _rows(half[rows], rate) * rate[rows]
+
+
+#: block time steps: the shortest step may be halved this many times within one common step
+MAX_HALVINGS = 4
+#: ... and is halved when a particle finishing a step needs a step shorter than this
+#: fraction of it (a particle's stable step shrinks a little within a common step, as the
+#: global step does from one step to the next; a shock reaching it is what is caught)
+OVERRUN_TOLERANCE = 0.8
+
 #: the candidate neighbour lists reach this many steps of each particle's flight further
 #: (at its speed and the current dt), besides the skin (``sph.neighbour_skin``)
 SEARCH_STEPS_AHEAD = 8
@@ -225,9 +260,35 @@ class Simulation:
             self.stages = build_stages(self.deck, self.models)
         for stage in self.stages:
             stage.setup(self)
+        if self.deck.run.step_levels > 1:
+            self._check_block_steps()
         self.neighbour_search = SkinNeighbourSearch(self.models.kernel.support, self.deck.sph.neighbour_skin)
         #: the boundary ghosts behind the current candidate lists (None without boundaries)
         self.ghost_plan = None
+        #: block time steps, within an evaluation: the rows it computes (``_neighbours``)
+        self.halo = None
+        #: particle steps taken (block time steps: the particles finishing a step, summed
+        #: over the substeps), halvings of the shortest step within a common step, and
+        #: particle steps taken longer than their stable step (``_next_substep``)
+        self.particle_steps = 0
+        self.step_halvings = 0
+        self.step_overruns = 0
+
+    def _check_block_steps(self) -> None:
+        """What block time steps (run.step_levels > 1) cannot be combined with, by name."""
+        deck = self.deck
+        levels = f"run.step_levels: {deck.run.step_levels}"
+        if deck.run.dt_fixed is not None:
+            raise ConfigError(f"{levels} needs a variable step; run.dt_fixed is "
+                              f"{deck.run.dt_fixed:g} s (remove one of the two)")
+        if any(getattr(s, "stress_points", False) for s in self.stages):
+            raise ConfigError(f"{levels} is not available with solid.formulation: vsp (the "
+                              f"stress points of a pair would need both particles' steps); "
+                              f"use solid.formulation: tensor or run.step_levels: 1")
+        if self.models.viscosity.uses_particle_factor:
+            raise ConfigError(f"{levels} is not available with a viscosity switch "
+                              f"(viscosity {deck.viscosity.name}): its per-particle factor "
+                              f"needs every particle's velocity gradient each substep")
 
     # --- construction -------------------------------------------------------------------
     @classmethod
@@ -266,6 +327,8 @@ class Simulation:
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
                                                  hoop_rates=self._hoop_rates(hoop_sums, 2)))
         st.dt = self.deck.run.dt_fixed or self.deck.run.dt_initial or self._stable_dt(prev=math.inf)
+        if self.substeps > 1:
+            self._plan_levels()
 
     def refresh(self) -> None:
         """Recompute density, EOS, rates and dt from x, v, e, h after editing the state by
@@ -277,6 +340,8 @@ class Simulation:
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
                                                  hoop_rates=self._hoop_rates(hoop_sums, 2)))
         st.dt = self.deck.run.dt_fixed or self._stable_dt(prev=math.inf)
+        if self.substeps > 1:
+            self._plan_levels()
 
     def _current_extras(self) -> dict[str, np.ndarray]:
         return {name: self.state.extra[name] for stage in self.stages for name in stage.integrated}
@@ -337,9 +402,12 @@ class Simulation:
                                       st.n, st.dim, out)
         return out
 
-    def _neighbours(self, x, v, h):
+    def _neighbours(self, x, v, h, due=None):
         """Neighbour lists of the particles and their ghosts (exact, every call); the
-        candidate lists and the ghost set behind them are renewed only when stale."""
+        candidate lists and the ghost set behind them are renewed only when stale. With
+        ``due`` (block time steps: the particles finishing a step), only the lists of those
+        and of their neighbours (``self.halo``, the rows whose density, EOS and stress they
+        need; None: all)."""
         st = self.state
         search = self.neighbour_search
         stale = search.stale(x, h, st.active)
@@ -363,8 +431,9 @@ class Simulation:
             if src is None and not st.active.all():
                 active = st.active
             search.rebuild(xe, hs if src is None else hs[src], active, x, h, hs, st.active)
-        nl = search.lists(xe, he, rows=st.n)
-        self._last_lists = (nl, src)  # for cfl_length
+        self.halo = None if due is None else rows_and_neighbours(search.candidates, due, src)
+        nl = search.lists(xe, he, rows=st.n, keep=self.halo)
+        self._last_lists = (nl, src)  # for cfl_length and the step levels (all rows at the end)
         return nl, xe, ve, src
 
     def _ext(self, arr, src):
@@ -389,14 +458,18 @@ class Simulation:
         if resid is None:
             resid = np.zeros(st.n)
         if not self.cylindrical:
+            out = st.rho if self.halo is None else np.empty(st.n)
             density_loop(self.models.kernel)(
                 xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
-                self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, st.rho)
+                self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, out)
+            if self.halo is not None:
+                st.rho[self.halo] = out[self.halo]
             return None
         mu = self.density_mass()
         r = st.x[:, 0]
         sums = self.ring_sums(nl, xe, src, mu, *(mu * v[: st.n, 0] / r for v in velocities))
-        st.rho[:] = st.rho_corr * sums[:, 0] + resid
+        rows = slice(None) if self.halo is None else self.halo
+        st.rho[rows] = (st.rho_corr * sums[:, 0] + resid)[rows]
         return sums[:, 1:]
 
     def _hoop_rates(self, hoop_sums: np.ndarray | None, copies: int = 1) -> tuple:
@@ -411,11 +484,22 @@ class Simulation:
         return rates * copies
 
     def _eos(self, rho, e):
+        """p, cs, T and phase from rho and e, material by material (within a block time
+        step only for ``self.halo``)."""
         st = self.state
         for mi, mat in enumerate(self.models.materials):
             sl = self._material_slice(mi)
-            if sl.stop > sl.start:
+            if sl.stop <= sl.start:
+                continue
+            if self.halo is None:
                 mat.eos.evaluate(rho[sl], e[sl], st.p[sl], st.cs[sl], st.T[sl], st.phase[sl])
+                continue
+            rows = sl.start + np.flatnonzero(self.halo[sl])
+            if rows.size:
+                out = [np.empty(rows.size), np.empty(rows.size), np.empty(rows.size),
+                       np.empty(rows.size, dtype=st.phase.dtype)]
+                mat.eos.evaluate(rho[rows], e[rows], *out)
+                st.p[rows], st.cs[rows], st.T[rows], st.phase[rows] = out
 
     def _material_slice(self, mi: int) -> slice:
         cache = self.__dict__.setdefault("_slices", {})
@@ -501,24 +585,71 @@ class Simulation:
         pair_length(self._ext(st.h, src), nl.offsets, nl.indices, st.n, out)
         return out
 
-    def _stable_dt(self, prev: float) -> float:
+    def _particle_dt(self):
+        """Each active particle's stable step (s), over the ``state.active_index`` rows: the
+        Courant limit cfl L / signal, the acceleration limit and every stage's; with the
+        pieces the collapse message names."""
         st, opts = self.state, self.deck.sph
         act = active_index(st.active)
         signal = self.models.viscosity.signal_speed(st.cs[act], self._mu_max[act])
         h = self.cfl_length()[act]
         with np.errstate(divide="ignore"):
-            dt_cfl = opts.cfl * np.min(h / np.maximum(signal, 1e-300))
+            h_over_signal = h / np.maximum(signal, 1e-300)
             amag = np.sqrt((st.a[act] ** 2).sum(axis=1))
-            dt_acc = opts.cfl_force * np.min(np.sqrt(h / np.maximum(amag, 1e-300)))
-        dt = min(dt_cfl, dt_acc, prev * opts.max_dt_growth,
-                 *(stage.dt_limit(self) for stage in self.stages))
+            each = opts.cfl * h_over_signal
+            np.minimum(each, opts.cfl_force * np.sqrt(h / np.maximum(amag, 1e-300)), out=each)
+        for stage in self.stages:
+            each = np.minimum(each, stage.dt_limit(self))
+        return each, h_over_signal, amag, signal
+
+    def _stable_dt(self, prev: float) -> float:
+        """The next (shortest) step: the smallest particle step, at most max_dt_growth times
+        the last; each particle's own is kept for the block time steps."""
+        st, opts = self.state, self.deck.sph
+        each, h_over_signal, amag, signal = self._particle_dt()
+        self._dt_each = each
+        dt = min(float(np.min(each)) if each.size else math.inf, prev * opts.max_dt_growth)
         if not (dt > 0 and math.isfinite(dt)):
             raise PhysicsError(f"no stable time step at step {st.step}, t = {st.t:.6g} s "
                                f"(signal speed {signal.max():.3g} m/s)")
         self._dt_largest = max(getattr(self, "_dt_largest", 0.0), dt)
         if dt < self.deck.run.dt_collapse * self._dt_largest:
-            self._raise_dt_collapse(dt, h / np.maximum(signal, 1e-300), amag)
+            self._raise_dt_collapse(dt, h_over_signal, amag)
         return float(dt)
+
+    # --- block time steps --------------------------------------------------------------------
+    @property
+    def substeps(self) -> int:
+        """Shortest steps in one call of ``step``: 2^(run.step_levels - 1)."""
+        return 1 << (self.deck.run.step_levels - 1)
+
+    def _levels_from(self, each: np.ndarray, delta: float, cap) -> np.ndarray:
+        """Steps in units of delta (powers of two, 1 to ``cap``) that fit each particle's
+        stable step ``each`` (over the active rows; parked particles get ``cap``)."""
+        st = self.state
+        ratio = np.full(st.n, np.inf)
+        ratio[active_index(st.active)] = each / delta
+        ratio = np.minimum(np.maximum(ratio, 1.0), cap)
+        return (2 ** np.floor(np.log2(ratio))).astype(np.int64)
+
+    def _plan_levels(self) -> None:
+        """After a step: each particle's next step (``extra['step_ticks']``, in units of the
+        shortest, ``state.dt``): the longest its own stable step allows, at most twice its
+        last and twice its neighbours'."""
+        st = self.state
+        n_sub = self.substeps
+        prev = st.extra.get("step_ticks")
+        cap = n_sub if prev is None else np.minimum(2 * prev, n_sub)
+        each = getattr(self, "_dt_each", None)
+        if each is None:  # run.dt_initial set the first step
+            each = self._particle_dt()[0]
+        ticks = self._levels_from(each, st.dt, cap)
+        last = getattr(self, "_last_lists", None)
+        if last is not None:
+            nl, src = last
+            limit_step_ratio(ticks, np.arange(st.n) if src is None else src, nl.offsets,
+                             nl.indices, st.n)
+        st.extra["step_ticks"] = ticks
 
     def _raise_dt_collapse(self, dt: float, h_over_signal: np.ndarray, amag: np.ndarray):
         st = self.state
@@ -548,48 +679,134 @@ class Simulation:
 
     def _step(self) -> float:
         st = self.state
-        dt = min(st.dt, self.deck.run.t_end - st.t)
-        half = 0.5 * dt
+        run = self.deck.run
+        n_sub = self.substeps
+        delta = min(st.dt, (run.t_end - st.t) / n_sub)  # the shortest step
+        # each particle's step (block time steps: ``ticks`` of delta; one step for all else)
+        ticks = None
+        if n_sub > 1:
+            planned = st.extra.get("step_ticks")
+            ticks = np.ones(st.n, dtype=np.int64) if planned is None else planned.copy()
+        half = 0.5 * delta if ticks is None else 0.5 * delta * ticks
         act = st.active[:, None]
-        v_half = st.v + half * st.a
+        v_half = st.v + _rows(half, st.a) * st.a
         e_half = st.e + half * st.dedt
-        st.x += dt * v_half * act
-        if self.cylindrical:
-            # first, so the axis (also a mirror wall in self.boundaries) counts its own
-            self._reflect_at_axis(st.x, v_half)
-        if self.boundaries:
-            apply_periodic_wrap(self.boundaries, st.x)
-            crossed = reflect_at_walls(self.boundaries, st.x, v_half)
-            if crossed:
-                self.wall_reflections = getattr(self, "wall_reflections", 0) + crossed
-        v_pred = v_half + half * st.a
-        e_pred = e_half + half * st.dedt
         integrated = [(name, rate) for stage in self.stages for name, rate in stage.integrated.items()]
-        x_half = {name: st.extra[name] + half * st.extra[rate] for name, rate in integrated}
-        x_pred = {name: x_half[name] + half * st.extra[rate] for name, rate in integrated}
-        nl, xe, ve, src = self._neighbours(st.x, v_pred, st.h)
-        v_drift = self.ext_vector(v_half, src)
-        hoop_sums = self._density(nl, xe, src, v_drift, ve)
-        self._evaluate_after_density(EvalContext(nl, xe, ve, src, e_pred, x_pred, dt, v_drift,
-                                                 hoop_rates=self._hoop_rates(hoop_sums)))
-        st.v = v_half + half * st.a
-        st.e = e_half + half * st.dedt
-        for name, rate in integrated:
-            st.extra[name] = x_half[name] + half * st.extra[rate]
-        for stage in self.stages:
-            stage.end_step(self, dt)
+        x_half = {name: st.extra[name] + _rows(half, st.extra[rate]) * st.extra[rate]
+                  for name, rate in integrated}
+        start = np.zeros(st.n, dtype=np.int64)  # the tick each particle's step began at
+        tick, end = 0, n_sub
+        while tick < end:
+            tick += 1
+            st.x += delta * v_half * act
+            if self.cylindrical:
+                # first, so the axis (also a mirror wall in self.boundaries) counts its own
+                self._reflect_at_axis(st.x, v_half)
+            if self.boundaries:
+                apply_periodic_wrap(self.boundaries, st.x)
+                crossed = reflect_at_walls(self.boundaries, st.x, v_half)
+                if crossed:
+                    self.wall_reflections = getattr(self, "wall_reflections", 0) + crossed
+            if ticks is None:
+                due, tau, dt = None, half, delta
+            else:
+                # the particles whose step ends now; the others are predicted to this time
+                elapsed = tick - start
+                due = elapsed == ticks
+                if not due.any():
+                    continue  # nobody's step ends here: the drift is all
+                tau = np.where(due, half, elapsed * delta - half)
+                dt = 2.0 * half
+                moving = due
+                if due.all():
+                    due = None
+                else:
+                    dt = np.where(due, dt, 0.0)
+            v_pred = v_half + _rows(tau, st.a) * st.a
+            e_pred = e_half + tau * st.dedt
+            x_pred = {name: x_half[name] + _rows(tau, st.extra[rate]) * st.extra[rate]
+                      for name, rate in integrated}
+            nl, xe, ve, src = self._neighbours(st.x, v_pred, st.h, due)
+            v_drift = self.ext_vector(v_half, src)
+            hoop_sums = self._density(nl, xe, src, v_drift, ve)
+            rates = ["a", "dedt"] + [rate for _, rate in integrated]
+            kept = None if due is None else {r: self._array(r)[~due] for r in rates}
+            self._evaluate_after_density(EvalContext(
+                nl if due is None else rows_subset(nl, due), xe, ve, src, e_pred, x_pred, dt,
+                v_drift, hoop_rates=self._hoop_rates(hoop_sums), due=due, halo=self.halo))
+            if kept is not None:  # in mid-step: they kick with the rates they began with
+                for r, old in kept.items():
+                    self._array(r)[~due] = old
+            # the closing kick of the particles whose step ends here
+            _kick(st, "v", v_half, half, st.a, due)
+            _kick(st, "e", e_half, half, st.dedt, due)
+            for name, rate in integrated:
+                _kick(st.extra, name, x_half[name], half, st.extra[rate], due)
+            for stage in self.stages:
+                stage.end_step(self, dt)
+            self.particle_steps += st.n if due is None else int(np.count_nonzero(due))
+            if tick < end:
+                halvings = self._next_substep(moving, ticks, delta, tick, start, half)
+                if halvings:
+                    f = 1 << halvings
+                    delta, tick, end = delta / f, tick * f, end * f
+                # the opening kick of their next step
+                v_half[moving] = st.v[moving] + _rows(half[moving], st.a) * st.a[moving]
+                e_half[moving] = st.e[moving] + half[moving] * st.dedt[moving]
+                for name, rate in integrated:
+                    x_half[name][moving] = (st.extra[name][moving]
+                                            + _rows(half[moving], st.extra[rate])
+                                            * st.extra[rate][moving])
+        span = n_sub * delta
         self._eos(st.rho, st.e)
         for stage in self.stages:
             stage.after_step_eos(self)
         if self.deck.sph.variable_h:
             self._update_h()
-        st.t = st.t + dt if st.t + dt < self.deck.run.t_end else self.deck.run.t_end
+        st.t = st.t + span if st.t + span < run.t_end else run.t_end
         st.step += 1
         self._check_finite()
-        st.dt = self.deck.run.dt_fixed or self._stable_dt(prev=st.dt if st.dt > 0 else math.inf)
+        st.dt = run.dt_fixed or self._stable_dt(prev=st.dt if st.dt > 0 else math.inf)
+        if n_sub > 1:
+            self._plan_levels()
         for cb in self.on_step:
             cb(self)
-        return dt
+        return span
+
+    def _array(self, name: str) -> np.ndarray:
+        st = self.state
+        return getattr(st, name) if name in ("a", "dedt") else st.extra[name]
+
+    def _next_substep(self, due, ticks, delta, tick, start, half) -> int:
+        """Block time steps, in mid-step of the others: the particles whose step just ended
+        get their new h and begin the next, on a shorter level if their stable step has
+        shrunk. If one needs less than OVERRUN_TOLERANCE delta, the shortest step is halved (up to
+        MAX_HALVINGS times; beyond, the step is taken anyway and counted in
+        ``step_overruns``). Updates ``ticks``, ``start`` and ``half`` in place and returns
+        the number of halvings (every count of ticks is then that power of two larger)."""
+        st = self.state
+        if self.deck.sph.variable_h:
+            h_old = st.h.copy()
+            self._update_h()
+            st.h[~due] = h_old[~due]
+        each = self._particle_dt()[0]
+        full = np.full(st.n, np.inf)
+        full[active_index(st.active)] = each
+        shortest = float(full[due].min()) / OVERRUN_TOLERANCE
+        halvings = 0
+        while shortest < delta and halvings < MAX_HALVINGS:
+            halvings += 1
+            delta *= 0.5
+        if halvings:
+            ticks <<= halvings
+            start <<= halvings
+            self.step_halvings += halvings
+        self.step_overruns += int(np.count_nonzero(due & (full < OVERRUN_TOLERANCE * delta)))
+        new = self._levels_from(each, delta, ticks)
+        ticks[due] = new[due]
+        start[due] = tick << halvings
+        half[due] = 0.5 * delta * ticks[due]
+        return halvings
 
     def _update_h(self) -> None:
         st = self.state

@@ -545,14 +545,19 @@ def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
 # ---------------------------------------------------------------------------------------
 
 
-def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
+def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
                           eps_as, dim, nc, coeffs, stress_force, plastic_rate, rate_p,
                           g_out, ds_out, rate_out, pm_out, rm_out, s_trial, s_out):
     """Per particle of one material: shear modulus, Jaumann rate at S_n, the trial stress
     S_n + dt dS/dt (drifted with the half-step velocity gradient ``lg``), the stress the
     force uses (the trial capped at the yield surface, at the total rate or, with
     ``plastic_rate``, at the last step's plastic rate ``rate_p``; zero when fractured,
-    melted or vapour), P = S B / rho^2 and the artificial stress R."""
+    melted or vapour), P = S B / rho^2 and the artificial stress R.
+
+    ``dt`` (n,): each particle's step. ``role`` (n,) (block time steps,
+    ``EvalContext.roles``): 2 finishing a step; 1 in mid-step next to one, which keeps S,
+    its rates and dS/dt (its ``lg`` is not computed) and only gets the force's stress, P
+    and R at the present state; 0 untouched."""
     # chunks of 256 particles on the threads, each with its own scratch arrays
     for chunk in prange((hi - lo + 255) // 256):
         s = np.empty(nc)
@@ -560,25 +565,30 @@ def _tensor_particle_pass(lo, hi, dt, s_old, lg, bm, rho, p, T, phase, eps_p, da
         sm = np.empty((3, 3))
         w = np.empty((3, 3))
         for i in range(lo + 256 * chunk, min(hi, lo + 256 * (chunk + 1))):
+            if role[i] == 0:
+                for c in range(nc):
+                    s_trial[i, c] = s_old[i, c]
+                continue
             fluid = phase[i] >= 1
             broken = damage[i] >= 1.0
             g = 0.0 if fluid else shear_fn(rho[i], T[i], p[i], coeffs)
             g_out[i] = g
+            no_shear = fluid or broken or g <= 0.0
             for c in range(nc):
-                s[c] = s_old[i, c]
-            if fluid or broken or g <= 0.0:
+                s[c] = 0.0 if no_shear else s_old[i, c]
+                s_trial[i, c] = s_old[i, c]
+            if role[i] == 2:
+                rate = deviator_rate(lg[i], s, g, d_out[i], dim, ds_out[i], sm, w)
+                rate_out[i] = rate
                 for c in range(nc):
-                    s[c] = 0.0
-            rate = deviator_rate(lg[i], s, g, d_out[i], dim, ds_out[i], sm, w)
-            rate_out[i] = rate
-            if fluid or broken or g <= 0.0:
-                for c in range(nc):
-                    ds_out[i, c] = 0.0
-                    s_trial[i, c] = s_old[i, c]
+                    if no_shear:
+                        ds_out[i, c] = 0.0
+                    else:
+                        s[c] += dt[i] * ds_out[i, c]
+                        s_trial[i, c] = s[c]
             else:
-                for c in range(nc):
-                    s[c] += dt * ds_out[i, c]
-                    s_trial[i, c] = s[c]
+                rate = rate_out[i]  # in mid-step: the rate of its last step
+            if not no_shear:
                 y = flow_fn(eps_p[i], rate_p[i] if plastic_rate else rate, T[i], p[i], rho[i],
                             coeffs)
                 seq = von_mises(s, dim)
@@ -717,13 +727,16 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
             hoop_out[i] = hoop_sum
 
 
-def _tensor_return(lo, hi, dt, plastic_rate, s, eps_p, eps_rate, damage, wp, rho, p, T,
+def _tensor_return(lo, hi, dt_of, plastic_rate, s, eps_p, eps_rate, damage, wp, rho, p, T,
                    phase, dim, nc, coeffs, frac_stress, rate_p_out, code_out):
     """Radial return to the von Mises surface (``plastic_return``), plastic strain, its
     rate d eps_p / dt, plastic work, damage, fracture and the state code, for particles
-    lo..hi of one material and a step dt."""
+    lo..hi of one material, each after its step ``dt_of[i]`` (0: in mid-step, untouched)."""
     for chunk in prange((hi - lo + 255) // 256):  # chunks of 256 particles on the threads
         for i in range(lo + 256 * chunk, min(hi, lo + 256 * (chunk + 1))):
+            dt = dt_of[i]
+            if dt <= 0.0:
+                continue
             rate_p_out[i] = 0.0
             if phase[i] >= 1:
                 for c in range(nc):
@@ -828,9 +841,9 @@ class SolidStageBase(Stage):
         shear, flow, fail = model.functions()
         return shear, flow, fail, model.coefficients(), model.fracture_stress()
 
-    def dt_limit(self, sim: Simulation) -> float:
+    def dt_limit(self, sim: Simulation) -> float | np.ndarray:
         """cfl L / signal with the longitudinal speed sqrt((K + 4G/3)/rho), K = rho cs^2 (L:
-        ``Simulation.cfl_length``)."""
+        ``Simulation.cfl_length``), per active particle."""
         st = sim.state
         if self._g is None or self._mu_max is None:
             return math.inf
@@ -838,8 +851,7 @@ class SolidStageBase(Stage):
         cl = np.sqrt(st.cs[act] ** 2 + 4.0 * self._g[act] / (3.0 * st.rho[act]))
         signal = sim.models.viscosity.signal_speed(cl, self._mu_max[act])
         with np.errstate(divide="ignore"):
-            return float(sim.deck.sph.cfl * np.min(sim.cfl_length()[act]
-                                                   / np.maximum(signal, 1e-300)))
+            return sim.deck.sph.cfl * (sim.cfl_length()[act] / np.maximum(signal, 1e-300))
 
     def longitudinal_speed(self, sim) -> np.ndarray:
         st = sim.state
@@ -914,6 +926,7 @@ class TensorSolidStage(SolidStageBase):
         _, dw = sim.models.kernel.functions()
         ext_rho, ext_h = ctx.ext(st.rho), ctx.ext(st.h)
         damage = st.extra["damage"]
+        dt_of, role = ctx.dt_each(n), ctx.roles(n)
         self._no_tension_if_fractured(st)
         lg = np.zeros((n, 3, 3))
         bm = np.zeros((n, 3, 3))
@@ -938,7 +951,7 @@ class TensorSolidStage(SolidStageBase):
             if model is None:
                 coeffs = np.array([0.0, 0.0])
             specialize(_tensor_particle_pass, parallel=True, shear_fn=shear, flow_fn=flow)(
-                sl.start, sl.stop, float(ctx.dt), st.extra["S"], lg, bm, st.rho, st.p, st.T,
+                sl.start, sl.stop, dt_of, role, st.extra["S"], lg, bm, st.rho, st.p, st.T,
                 st.phase, st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim,
                 nc, coeffs, opts.kernel_correction == "full", self.plastic_rate(model),
                 st.extra["eps_rate_p"], g, st.extra["dSdt"], rate, pm, rm, s_trial, s_used)
@@ -1018,6 +1031,7 @@ class TensorSolidStage(SolidStageBase):
     def end_step(self, sim, dt):
         st = sim.state
         x = st.extra
+        dt_of = dt if isinstance(dt, np.ndarray) else np.full(st.n, float(dt))
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
                 continue
@@ -1027,7 +1041,7 @@ class TensorSolidStage(SolidStageBase):
                 continue
             specialize(_tensor_return, parallel=True, shear_fn=shear, fail_fn=fail,
                        return_fn=return_function(flow))(
-                sl.start, sl.stop, float(dt), self.plastic_rate(model), x["S"], x["eps_p"],
+                sl.start, sl.stop, dt_of, self.plastic_rate(model), x["S"], x["eps_p"],
                 x["eps_rate"], x["damage"], x["plastic_work"], st.rho, st.p, st.T, st.phase,
                 self.dim, self.nc, coeffs, fstress, x["eps_rate_p"], x["state_code"])
 

@@ -209,3 +209,24 @@ def pair_length(h, offsets, nbrs, n_real, out):
             if hij < hmin:
                 hmin = hij
         out[i] = h[i] if hmin == math.inf else hmin
+
+
+@njit
+def limit_step_ratio(ticks, src, offsets, nbrs, n_real):
+    """Block time steps: no particle steps more than twice as long as any neighbour
+    (``ticks``: each particle's step in units of the shortest, powers of two; ``src``:
+    the real particle behind each list index, ghosts included). Repeated until nothing
+    changes, so the steps widen by at most a factor two per neighbour shell (Saitoh &
+    Makino 2009: a long-stepping particle must not miss a shock its neighbour sees)."""
+    changed = True
+    while changed:
+        changed = False
+        for i in range(n_real):
+            cap = ticks[i]
+            for k in range(offsets[i], offsets[i + 1]):
+                t2 = 2 * ticks[src[nbrs[k]]]
+                if t2 < cap:
+                    cap = t2
+            if cap < ticks[i]:
+                ticks[i] = cap
+                changed = True

@@ -13,7 +13,8 @@ they are called:
 2. ``rates(sim, ctx) -> bool``: compute ``state.a``/``state.dedt`` (and the rates of its
    integrated arrays); return True if it replaced the hydro force loop.
 3. ``end_step(sim, dt)``: after the closing kick (radial return, fracture, phase changes).
-4. ``dt_limit(sim) -> float``: an upper bound on the next time step (s).
+4. ``dt_limit(sim) -> float | array``: an upper bound on the next time step (s), for all
+   particles or one per active particle (``state.active_index``).
 """
 
 from __future__ import annotations
@@ -41,7 +42,9 @@ class EvalContext:
     src: np.ndarray | None
     e: np.ndarray
     extra: dict[str, np.ndarray] = field(default_factory=dict)
-    dt: float = 0.0
+    #: the step (s) of the particles finishing one at this evaluation: one for all, or (n,)
+    #: per particle with 0 for those in mid-step (``run.step_levels`` > 1)
+    dt: float | np.ndarray = 0.0
     #: the step's half-step velocity v_n+1/2 (extended to the ghosts; None outside a step,
     #: dt = 0): a field that is a function of the configuration, like the elastic stress,
     #: drifts with it as x does, F_n+1 = F_n + dt F'(x_n+1, v_n+1/2), and stays in step with
@@ -52,6 +55,23 @@ class EvalContext:
     #: ``v_drift`` and at ``ve``, summed with the density (``Simulation._hoop_rates``);
     #: () in planar runs
     hoop_rates: tuple = ()
+    #: block time steps: the particles finishing a step here (their rates are used; the
+    #: others are in mid-step, neighbours only, and ``nl`` holds only these rows); None: all
+    due: np.ndarray | None = None
+    #: ... and the particles whose present state they need (``due`` and their neighbours:
+    #: density and EOS are fresh only for these); None: all
+    halo: np.ndarray | None = None
+
+    def dt_each(self, n: int) -> np.ndarray:
+        """``dt`` per particle, (n,)."""
+        return self.dt if isinstance(self.dt, np.ndarray) else np.full(n, float(self.dt))
+
+    def roles(self, n: int) -> np.ndarray:
+        """(n,) int8: 2 finishing a step, 1 a neighbour of one (present state only), 0
+        neither (untouched)."""
+        if self.due is None:
+            return np.full(n, 2, dtype=np.int8)
+        return self.due.astype(np.int8) + self.halo.astype(np.int8)
 
     @property
     def v_drift(self) -> np.ndarray:
@@ -84,13 +104,13 @@ class Stage:
     def rates(self, sim: Simulation, ctx: EvalContext) -> bool:
         return False
 
-    def end_step(self, sim: Simulation, dt: float) -> None:
-        pass
+    def end_step(self, sim: Simulation, dt: float | np.ndarray) -> None:
+        """``dt``: the step just finished, one for all or (n,) per particle (0: in mid-step)."""
 
     def after_step_eos(self, sim: Simulation) -> None:
         """After the end-of-step EOS call (the state that is output and monitored)."""
 
-    def dt_limit(self, sim: Simulation) -> float:
+    def dt_limit(self, sim: Simulation) -> float | np.ndarray:
         return float("inf")
 
 

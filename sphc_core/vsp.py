@@ -707,6 +707,9 @@ def vsp_particle_mean(n_real, x, h, nbrs, jslot, key, contact_e, s_pt, out):
 class VSPSolidStage(SolidStageBase):
     """Virtual stress points (SPHC): per-pair stress, strength and fracture state."""
 
+    #: the state lives on pairs (block time steps refuse it: ``Simulation``)
+    stress_points = True
+
     #: axisymmetric runs (docs/solid.md section 3, "Cylindrical geometry")
 
     def __init__(self, deck, models):

@@ -3,6 +3,7 @@
 import textwrap
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from sphc_core.cli import main
@@ -29,8 +30,10 @@ DECK = """\
     """
 
 
-def test_restart_is_bit_identical(tmp_path):
-    deck = deck_from(DECK)
+@pytest.mark.parametrize("levels", [1, 3])
+def test_restart_is_bit_identical(tmp_path, levels):
+    deck = deck_from(DECK.replace("output_steps: 10}", f"output_steps: 10, step_levels: {levels}}}"))
+    assert deck.run.step_levels == levels
     full = Simulation.from_deck(deck)
     run(full, tmp_path / "a", progress=False)
     snaps = list_snapshots(tmp_path / "a")

@@ -138,17 +138,20 @@ class Savers:
         self._park(st, self.held)
         self.log.held_particles = int(self.held.sum())
 
-    def _wake_distance(self, st) -> float:
+    def _wake_distance(self, sim) -> float:
+        """A kernel reach plus two steps' flight (block time steps: two common steps)."""
+        st = sim.state
         act = st.active
         vmax = float(np.sqrt((st.v[act] ** 2).sum(axis=1)).max()) if act.any() else 0.0
-        return self.support * float(st.h.max()) + 2.0 * vmax * max(st.dt, 0.0)
+        return (self.support * float(st.h.max())
+                + 2.0 * vmax * max(st.dt, 0.0) * sim.substeps)
 
     def _near_wall(self, sim) -> bool:
         st = sim.state
         others = ~self.in_wall & st.active
         if not others.any():
             return False
-        reach = self._wake_distance(st)
+        reach = self._wake_distance(sim)
         wall_x = st.x[self.in_wall]
         lo, hi = wall_x.min(axis=0) - reach, wall_x.max(axis=0) + reach
         near = others & np.all((st.x >= lo) & (st.x <= hi), axis=1)
