@@ -585,12 +585,12 @@ class Simulation:
         pair_length(self._ext(st.h, src), nl.offsets, nl.indices, st.n, out)
         return out
 
-    def _particle_dt(self):
-        """Each active particle's stable step (s), over the ``state.active_index`` rows: the
-        Courant limit cfl L / signal, the acceleration limit and every stage's; with the
-        pieces the collapse message names."""
+    def _particle_dt(self, rows: np.ndarray | None = None):
+        """Each active particle's stable step (s), over the ``state.active_index`` rows (or
+        over ``rows``, active ones): the Courant limit cfl L / signal, the acceleration
+        limit and every stage's; with the pieces the collapse message names."""
         st, opts = self.state, self.deck.sph
-        act = active_index(st.active)
+        act = active_index(st.active) if rows is None else rows
         signal = self.models.viscosity.signal_speed(st.cs[act], self._mu_max[act])
         h = self.cfl_length()[act]
         with np.errstate(divide="ignore"):
@@ -599,7 +599,7 @@ class Simulation:
             each = opts.cfl * h_over_signal
             np.minimum(each, opts.cfl_force * np.sqrt(h / np.maximum(amag, 1e-300)), out=each)
         for stage in self.stages:
-            each = np.minimum(each, stage.dt_limit(self))
+            each = np.minimum(each, stage.dt_limit(self, rows))
         return each, h_over_signal, amag, signal
 
     def _stable_dt(self, prev: float) -> float:
@@ -623,12 +623,15 @@ class Simulation:
         """Shortest steps in one call of ``step``: 2^(run.step_levels - 1)."""
         return 1 << (self.deck.run.step_levels - 1)
 
-    def _levels_from(self, each: np.ndarray, delta: float, cap) -> np.ndarray:
+    def _levels_from(self, each: np.ndarray, delta: float, cap, rows=None) -> np.ndarray:
         """Steps in units of delta (powers of two, 1 to ``cap``) that fit each particle's
-        stable step ``each`` (over the active rows; parked particles get ``cap``)."""
-        st = self.state
-        ratio = np.full(st.n, np.inf)
-        ratio[active_index(st.active)] = each / delta
+        stable step ``each``: over the active rows (parked particles get ``cap``), or over
+        ``rows``."""
+        if rows is None:
+            ratio = np.full(self.state.n, np.inf)
+            ratio[active_index(self.state.active)] = each / delta
+        else:
+            ratio = each / delta
         ratio = np.minimum(np.maximum(ratio, 1.0), cap)
         return (2 ** np.floor(np.log2(ratio))).astype(np.int64)
 
@@ -784,15 +787,11 @@ class Simulation:
         MAX_HALVINGS times; beyond, the step is taken anyway and counted in
         ``step_overruns``). Updates ``ticks``, ``start`` and ``half`` in place and returns
         the number of halvings (every count of ticks is then that power of two larger)."""
-        st = self.state
+        rows = np.flatnonzero(due)  # all active: a parked particle ends its step with all
         if self.deck.sph.variable_h:
-            h_old = st.h.copy()
-            self._update_h()
-            st.h[~due] = h_old[~due]
-        each = self._particle_dt()[0]
-        full = np.full(st.n, np.inf)
-        full[active_index(st.active)] = each
-        shortest = float(full[due].min()) / OVERRUN_TOLERANCE
+            self._update_h(rows)
+        each = self._particle_dt(rows)[0]
+        shortest = float(each.min()) / OVERRUN_TOLERANCE
         halvings = 0
         while shortest < delta and halvings < MAX_HALVINGS:
             halvings += 1
@@ -801,24 +800,35 @@ class Simulation:
             ticks <<= halvings
             start <<= halvings
             self.step_halvings += halvings
-        self.step_overruns += int(np.count_nonzero(due & (full < OVERRUN_TOLERANCE * delta)))
-        new = self._levels_from(each, delta, ticks)
-        ticks[due] = new[due]
-        start[due] = tick << halvings
-        half[due] = 0.5 * delta * ticks[due]
+        self.step_overruns += int(np.count_nonzero(each < OVERRUN_TOLERANCE * delta))
+        ticks[rows] = self._levels_from(each, delta, ticks[rows], rows)
+        start[rows] = tick << halvings
+        half[rows] = 0.5 * delta * ticks[rows]
         return halvings
 
-    def _update_h(self) -> None:
+    def _update_h(self, rows: np.ndarray | None = None) -> None:
+        """h from the density (growth limit, floor), of every particle or of ``rows``."""
         st = self.state
         growth = self.deck.sph.h_growth_limit
-        h_old = st.h.copy() if growth is not None else None
-        smoothing_length_from_density(self.density_mass(), st.rho, self.deck.sph.h_factor,
-                                      st.dim, st.n, st.h)
-        if growth is not None:
-            np.minimum(st.h, (1.0 + growth) * h_old, out=st.h)
         floor = st.extra.get("h_floor")
+        if rows is None:
+            h_old = st.h.copy() if growth is not None else None
+            smoothing_length_from_density(self.density_mass(), st.rho, self.deck.sph.h_factor,
+                                          st.dim, st.n, st.h)
+            if growth is not None:
+                np.minimum(st.h, (1.0 + growth) * h_old, out=st.h)
+            if floor is not None:
+                np.maximum(st.h, floor, out=st.h)
+            return
+        mu = st.m[rows] / (2.0 * np.pi * st.x[rows, 0]) if self.cylindrical else st.m[rows]
+        h = np.empty(rows.size)
+        smoothing_length_from_density(mu, st.rho[rows], self.deck.sph.h_factor, st.dim,
+                                      rows.size, h)
+        if growth is not None:
+            np.minimum(h, (1.0 + growth) * st.h[rows], out=h)
         if floor is not None:
-            np.maximum(st.h, floor, out=st.h)
+            np.maximum(h, floor[rows], out=h)
+        st.h[rows] = h
 
     def _reflect_at_axis(self, x: np.ndarray, v_half: np.ndarray) -> None:
         """A ring cannot cross the axis, nor come closer to it than ``sph.axis_clearance``

@@ -811,10 +811,18 @@ class SolidStageBase(Stage):
                         f"materials.{mat.key}.strength: {type(mat.strength).__name__}."
                         f"rate_measure is {measure!r}; allowed: {', '.join(RATE_MEASURES)}")
         self._g = None
+        self._buffers: dict[str, np.ndarray] = {}
         self._mu_max = None
         self._no_strength_fns = None
 
     # --- helpers -------------------------------------------------------------------------
+    def _scratch(self, name: str, shape: tuple) -> np.ndarray:
+        """A work array of this stage, allocated once per run."""
+        buf = self._buffers.get(name)
+        if buf is None or buf.shape != shape:
+            buf = self._buffers[name] = np.zeros(shape)
+        return buf
+
     def _alloc(self, st, name, shape, dtype=np.float64, fill=0.0):
         if name not in st.extra or st.extra[name].shape[0] != st.n:
             st.extra[name] = np.full(shape, fill, dtype=dtype)
@@ -841,13 +849,13 @@ class SolidStageBase(Stage):
         shear, flow, fail = model.functions()
         return shear, flow, fail, model.coefficients(), model.fracture_stress()
 
-    def dt_limit(self, sim: Simulation) -> float | np.ndarray:
+    def dt_limit(self, sim: Simulation, rows=None) -> float | np.ndarray:
         """cfl L / signal with the longitudinal speed sqrt((K + 4G/3)/rho), K = rho cs^2 (L:
-        ``Simulation.cfl_length``), per active particle."""
+        ``Simulation.cfl_length``), per active particle (or per particle of ``rows``)."""
         st = sim.state
         if self._g is None or self._mu_max is None:
             return math.inf
-        act = active_index(st.active)
+        act = active_index(st.active) if rows is None else rows
         cl = np.sqrt(st.cs[act] ** 2 + 4.0 * self._g[act] / (3.0 * st.rho[act]))
         signal = sim.models.viscosity.signal_speed(cl, self._mu_max[act])
         with np.errstate(divide="ignore"):
@@ -928,8 +936,11 @@ class TensorSolidStage(SolidStageBase):
         damage = st.extra["damage"]
         dt_of, role = ctx.dt_each(n), ctx.roles(n)
         self._no_tension_if_fractured(st)
-        lg = np.zeros((n, 3, 3))
-        bm = np.zeros((n, 3, 3))
+        # every row the passes below compute is written in full (rows they skip in a block
+        # substep are read by nobody), so the arrays are kept from one evaluation to the next
+        lg, bm, pm, rm = (self._scratch(name, (n, 3, 3)) for name in ("lg", "bm", "pm", "rm"))
+        g = self._scratch("g", (n,))
+        s_used, s_trial = self._scratch("s_used", (n, nc)), self._scratch("s_trial", (n, nc))
         # the stress drifts with the half-step velocity at the new positions, as x does
         # (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the configuration
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw,
@@ -938,12 +949,7 @@ class TensorSolidStage(SolidStageBase):
             ctx.nl.indices, n, opts.kernel_correction != "none", lg, bm)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._visc_factor = ctx.ext(self._viscosity_factor(sim, lg, d_out))
-        g = np.zeros(n)
-        pm = np.zeros((n, 3, 3))
-        rm = np.zeros((n, 3, 3))
         rate = st.extra["eps_rate"]
-        s_used = np.zeros((n, nc))
-        s_trial = np.zeros((n, nc))
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
                 continue

@@ -13,8 +13,9 @@ they are called:
 2. ``rates(sim, ctx) -> bool``: compute ``state.a``/``state.dedt`` (and the rates of its
    integrated arrays); return True if it replaced the hydro force loop.
 3. ``end_step(sim, dt)``: after the closing kick (radial return, fracture, phase changes).
-4. ``dt_limit(sim) -> float | array``: an upper bound on the next time step (s), for all
-   particles or one per active particle (``state.active_index``).
+4. ``dt_limit(sim, rows=None) -> float | array``: an upper bound on the next time step
+   (s), for all particles or one per active particle (``state.active_index``; per
+   particle of the index array ``rows`` if given).
 """
 
 from __future__ import annotations
@@ -110,7 +111,7 @@ class Stage:
     def after_step_eos(self, sim: Simulation) -> None:
         """After the end-of-step EOS call (the state that is output and monitored)."""
 
-    def dt_limit(self, sim: Simulation) -> float | np.ndarray:
+    def dt_limit(self, sim: Simulation, rows=None) -> float | np.ndarray:
         return float("inf")
 
 
