@@ -29,15 +29,20 @@ class RunSummary:
     n_particles: int
     snapshots: list[Path]
     out_dir: Path
+    #: particles that finished a step, summed over the steps (block time steps: over the
+    #: substeps; the global step: particles x steps)
+    particle_updates: int = 0
+    #: block time steps: levels, halvings of the shortest step, steps past their limit
+    block_steps: str = ""
 
     @property
     def particle_steps_per_second(self) -> float:
-        return self.n_particles * self.steps / max(self.wall, 1e-12)
+        return self.particle_updates / max(self.wall, 1e-12)
 
     def line(self) -> str:
         return (f"done: {self.steps} steps to t = {self.t:.6g} s, {self.n_particles} particles, "
-                f"wall {self.wall:.1f} s ({self.particle_steps_per_second:.3g} particle-steps/s); "
-                f"output in {self.out_dir}")
+                f"wall {self.wall:.1f} s ({self.particle_steps_per_second:.3g} particle-steps/s)"
+                f"{self.block_steps}; output in {self.out_dir}")
 
 
 class _Progress:
@@ -112,7 +117,8 @@ def run(sim: Simulation, out_dir: str | Path | None = None, *, progress: bool = 
         written.append(writer.write(st))
     bar = _Progress(st.t, rc.t_end, progress)
     start = time.perf_counter()
-    steps0 = st.step
+    steps0, updates0, halvings0, overruns0 = (st.step, sim.particle_steps, sim.step_halvings,
+                                              sim.step_overruns)
     try:
         while not sim.done():
             dt = sim.step()
@@ -134,9 +140,15 @@ def run(sim: Simulation, out_dir: str | Path | None = None, *, progress: bool = 
         raise
     finally:
         bar.close()
+    block = ""
+    if rc.step_levels > 1:
+        block = (f"; block time steps: {rc.step_levels} levels, "
+                 f"{sim.step_halvings - halvings0} halvings of the shortest step, "
+                 f"{sim.step_overruns - overruns0} particle steps past their stable step")
     return RunSummary(steps=sim.state.step - steps0, t=sim.state.t,
                       wall=time.perf_counter() - start, n_particles=sim.state.n,
-                      snapshots=written, out_dir=out)
+                      snapshots=written, out_dir=out,
+                      particle_updates=sim.particle_steps - updates0, block_steps=block)
 
 
 def restart(path: str | Path) -> Simulation:

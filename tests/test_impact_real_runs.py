@@ -26,9 +26,11 @@ output: {snapshots: false}
 """
 
 
-@pytest.fixture(scope="module")
-def runner(tmp_path_factory):
-    return DeckRunner(DECK, "coarse_single_wall.yaml", str(tmp_path_factory.mktemp("runs")),
+@pytest.fixture(scope="module", params=[1, 3], ids=["global_step", "block_steps"])
+def runner(request, tmp_path_factory):
+    """The deck with the global step and with block time steps (three levels)."""
+    deck = DECK + f'run: {{t_end: "8 us", step_levels: {request.param}}}\n'
+    return DeckRunner(deck, "coarse_single_wall.yaml", str(tmp_path_factory.mktemp("runs")),
                       threads=1)
 
 
