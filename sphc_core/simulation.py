@@ -760,7 +760,7 @@ class Simulation:
                     x_half[name][moving] = (st.extra[name][moving]
                                             + _rows(half[moving], st.extra[rate])
                                             * st.extra[rate][moving])
-        span = n_sub * delta
+        span = end * delta  # the common step (the same after halvings: end grew as delta fell)
         self._eos(st.rho, st.e)
         for stage in self.stages:
             stage.after_step_eos(self)

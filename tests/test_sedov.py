@@ -20,10 +20,13 @@ def radial_density_peak(r: np.ndarray, rho: np.ndarray, r_max: float, n_bins: in
     return 0.5 * (edges[k] + edges[k + 1])
 
 
-def test_sedov_2d_shock_radius():
+def sedov_run(levels: int):
     """A quarter of the plane with mirror walls on the axes; E = 1 J/m (0.25 in the quarter),
     rho0 = 1, gamma = 1.4, cold gas. Similarity radius R = xi0 (E t^2 / rho0)^(1/4) with
-    xi0 = 1.00402 (computed by sphc_core.exact.sedov; Kamm & Timmes 2007 alpha = 0.984)."""
+    xi0 = 1.00402 (computed by sphc_core.exact.sedov; Kamm & Timmes 2007 alpha = 0.984).
+    With block time steps (three levels) the cold gas ahead takes the longest steps until
+    the shock reaches it: the hard case for them (a long step hit mid-way). Returns the
+    final state, the initial total energy and the exact radius."""
     dx, t_end = 0.01, 0.1
     deck = deck_from(f"""\
         geometry: 2d
@@ -35,18 +38,40 @@ def test_sedov_2d_shock_radius():
               pressure: "1e-6 Pa"}}
         energy_sources: [{{center: ["0 m", "0 m"], radius: "{3 * dx} m", energy: "0.25 J"}}]
         boundaries: [{{kind: wall, axis: x, lower: "0 m"}}, {{kind: wall, axis: y, lower: "0 m"}}]
-        run: {{t_end: "{t_end} s"}}
+        run: {{t_end: "{t_end} s", step_levels: {levels}}}
         output: {{snapshots: false}}
         """)
     sim = Simulation.from_deck(deck)
     e0 = sim.state.kinetic_energy() + sim.state.internal_energy()
     sim.run()
-    st = sim.state
     radius_exact = sedov.shock_radius(t_end, 2, 1.4, energy=1.0, rho0=1.0)
     assert radius_exact == pytest.approx(0.3175, abs=1e-4)
+    return sim.state, e0, radius_exact
+
+
+@pytest.fixture(scope="module", params=[1, 3], ids=["global_step", "block_steps"])
+def blast(request):
+    return request.param, sedov_run(request.param)
+
+
+def test_sedov_2d_shock_radius(blast):
+    _, (st, _, radius_exact) = blast
     r = np.linalg.norm(st.x, axis=1)
     radius = radial_density_peak(r, st.rho, 0.5, 100)
     assert radius == pytest.approx(radius_exact, rel=0.03)
-    # walls do no work on a symmetric flow: energy is conserved to the integrator's order
+
+
+def test_sedov_2d_energy(blast, request):
+    """Walls do no work on a symmetric flow: energy is conserved to the integrator's order
+    (global step: 2.7e-4). With block time steps 7.3e-3 (session 10; two levels 6.9e-3,
+    four 6.7e-3), growing as the shock sweeps the cold gas: a cold particle in mid-step when
+    the shock reaches it is kicked only at its step's end. Not met; waking such a particle
+    at first contact with its half-kick corrected (Saitoh & Makino 2009; Durier & Dalla
+    Vecchia 2012) is what to try."""
+    levels, (st, e0, _) = blast
+    if levels > 1:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=(
+            "block time steps: energy 7.3e-3 in the Sedov blast (bound 1e-3); a cold particle "
+            "in mid-step is kicked only at its step's end (docs/physics.md)")))
     e1 = st.kinetic_energy() + st.internal_energy()
     assert e1 == pytest.approx(e0, rel=1e-3)
