@@ -689,7 +689,11 @@ class Simulation:
         ticks = None
         if n_sub > 1:
             planned = st.extra.get("step_ticks")
-            ticks = np.ones(st.n, dtype=np.int64) if planned is None else planned.copy()
+            ticks = (np.ones(st.n, dtype=np.int64) if planned is None
+                     else np.minimum(planned, n_sub))  # (a restart may have fewer levels)
+            # parked particles (run-time savers) end their step with everyone: in between
+            # they would only be evaluated for nothing
+            ticks[~st.active] = n_sub
         half = 0.5 * delta if ticks is None else 0.5 * delta * ticks
         act = st.active[:, None]
         v_half = st.v + _rows(half, st.a) * st.a
