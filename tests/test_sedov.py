@@ -64,14 +64,15 @@ def test_sedov_2d_shock_radius(blast):
 def test_sedov_2d_energy(blast, request):
     """Walls do no work on a symmetric flow: energy is conserved to the integrator's order
     (global step: 2.7e-4). With block time steps 7.3e-3 (session 10; two levels 6.9e-3,
-    four 6.7e-3), growing as the shock sweeps the cold gas: a cold particle in mid-step when
-    the shock reaches it is kicked only at its step's end. Not met; waking such a particle
-    at first contact with its half-kick corrected (Saitoh & Makino 2009; Durier & Dalla
-    Vecchia 2012) is what to try."""
+    four 6.7e-3), growing as the shock sweeps outwards, whatever the background pressure:
+    pairs whose particles sample their rates at different times across the shock (with
+    every particle on the shortest level the same code gives 2.7e-4). Not met; waking a
+    particle when the shock reaches it, with its half-kick corrected (Saitoh & Makino 2009;
+    Durier & Dalla Vecchia 2012), is what to try."""
     levels, (st, e0, _) = blast
     if levels > 1:
         request.applymarker(pytest.mark.xfail(strict=True, reason=(
-            "block time steps: energy 7.3e-3 in the Sedov blast (bound 1e-3); a cold particle "
-            "in mid-step is kicked only at its step's end (docs/physics.md)")))
+            "block time steps: energy 7.3e-3 in the Sedov blast (bound 1e-3): pairs sample "
+            "their rates at different times across the shock (docs/physics.md)")))
     e1 = st.kinetic_energy() + st.internal_energy()
     assert e1 == pytest.approx(e0, rel=1e-3)
