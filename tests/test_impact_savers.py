@@ -38,8 +38,16 @@ def one_thread():
     numba.set_num_threads(before)
 
 
-def run_with(spec: SaverSpec | None):
-    sim = Simulation.from_deck(deck_from(DECK))
+def with_levels(levels: int) -> str:
+    """The deck, with block time steps if ``levels`` > 1."""
+    if levels == 1:
+        return DECK
+    return DECK.replace("    output:", f'    run: {{t_end: "1.6 us", step_levels: {levels}}}\n    output:')
+
+
+def run_with(spec: SaverSpec | None, levels: int = 1):
+    sim = Simulation.from_deck(deck_from(with_levels(levels)))
+    assert sim.deck.run.step_levels == levels
     monitor = FailureMonitor.for_simulation(sim)
     savers = Savers(sim, spec) if spec is not None else None
 
@@ -56,13 +64,16 @@ def run_with(spec: SaverSpec | None):
     return monitor.final(st).verdict, loading, savers
 
 
-@pytest.fixture(scope="module")
-def baseline(one_thread):
-    return run_with(None)
+@pytest.fixture(scope="module", params=[1, 3], ids=["global_step", "block_steps"])
+def baseline(request, one_thread):
+    """The run without savers, with the global step and with block time steps (with both
+    the savers give the same rear-wall loading to the last bit: parked particles end their
+    step with everyone and wake with the state they were parked with)."""
+    return request.param, run_with(None, request.param)
 
 
 def test_the_rear_wall_is_loaded_in_the_baseline(baseline):
-    _, loading, _ = baseline
+    _, (_, loading, _) = baseline
     assert loading["momentum"] < 0 and loading["kinetic"] > 0
 
 
@@ -70,8 +81,8 @@ def test_the_rear_wall_is_loaded_in_the_baseline(baseline):
 def test_saver_keeps_verdict_and_rear_wall_loading(baseline, which):
     flags = {k: which in (k, "all") for k in ("hold_rear_wall", "drop_bodies", "absorbing_boundary")}
     spec = SaverSpec(**flags, margin="0.1 mm")
-    verdict, loading, savers = run_with(spec)
-    base_verdict, base_loading, _ = baseline
+    levels, (base_verdict, base_loading, _) = baseline
+    verdict, loading, savers = run_with(spec, levels)
     assert verdict == base_verdict
     for key in loading:
         assert loading[key] == pytest.approx(base_loading[key], rel=1e-6), key
