@@ -219,17 +219,13 @@ def _rows(per_particle, like: np.ndarray):
     return per_particle.reshape((-1,) + (1,) * (like.ndim - 1))
 
 
-def _kick(owner, name: str, base: np.ndarray, half, rate: np.ndarray, rows) -> None:
-    """owner.name = base + half rate (a closing kick), on ``rows`` only if given."""
+def _kick_into(target: np.ndarray, base: np.ndarray, half, rate: np.ndarray, rows=None) -> None:
+    """target = base + half rate (a half kick; ``half`` a float or per particle), in place,
+    on ``rows`` only if given."""
     if rows is None:
-        value = base + _rows(half, rate) * rate
-        if isinstance(owner, dict):
-            owner[name] = value
-        else:
-            setattr(owner, name, value)
-        return
-    target = owner[name] if isinstance(owner, dict) else getattr(owner, name)
-    target[rows] = base[rows] + _rows(half[rows], rate) * rate[rows]
+        target[...] = base + _rows(half, rate) * rate
+    else:
+        target[rows] = base[rows] + _rows(half[rows], rate) * rate[rows]
 
 
 #: block time steps: the shortest step may be halved this many times within one common step
@@ -267,6 +263,10 @@ class Simulation:
         self.ghost_plan = None
         #: block time steps, within an evaluation: the rows it computes (``_neighbours``)
         self.halo = None
+        #: the last evaluation's lists and ghost sources, and each particle's stable step
+        #: from the last ``_stable_dt`` (None before the first)
+        self._last_lists = None
+        self._dt_each = None
         #: particle steps taken (block time steps: the particles finishing a step, summed
         #: over the substeps), halvings of the shortest step within a common step, and
         #: particle steps taken longer than their stable step (``_next_substep``)
@@ -281,7 +281,7 @@ class Simulation:
         if deck.run.dt_fixed is not None:
             raise ConfigError(f"{levels} needs a variable step; run.dt_fixed is "
                               f"{deck.run.dt_fixed:g} s (remove one of the two)")
-        if any(getattr(s, "stress_points", False) for s in self.stages):
+        if any(s.stress_points for s in self.stages):
             raise ConfigError(f"{levels} is not available with solid.formulation: vsp (the "
                               f"stress points of a pair would need both particles' steps); "
                               f"use solid.formulation: tensor or run.step_levels: 1")
@@ -577,7 +577,7 @@ class Simulation:
         h, or with ``sph.cfl_length: pair`` the shortest h_ij of its neighbours in the last
         evaluation's lists, at the current h."""
         st = self.state
-        last = getattr(self, "_last_lists", None)
+        last = self._last_lists
         if self.deck.sph.cfl_length == "h" or last is None:
             return st.h
         nl, src = last
@@ -643,13 +643,12 @@ class Simulation:
         n_sub = self.substeps
         prev = st.extra.get("step_ticks")
         cap = n_sub if prev is None else np.minimum(2 * prev, n_sub)
-        each = getattr(self, "_dt_each", None)
+        each = self._dt_each
         if each is None:  # run.dt_initial set the first step
             each = self._particle_dt()[0]
         ticks = self._levels_from(each, st.dt, cap)
-        last = getattr(self, "_last_lists", None)
-        if last is not None:
-            nl, src = last
+        if self._last_lists is not None:
+            nl, src = self._last_lists
             limit_step_ratio(ticks, np.arange(st.n) if src is None else src, nl.offsets,
                              nl.indices, st.n)
         st.extra["step_ticks"] = ticks
@@ -745,10 +744,10 @@ class Simulation:
                 for r, old in kept.items():
                     self._array(r)[~due] = old
             # the closing kick of the particles whose step ends here
-            _kick(st, "v", v_half, half, st.a, due)
-            _kick(st, "e", e_half, half, st.dedt, due)
+            _kick_into(st.v, v_half, half, st.a, due)
+            _kick_into(st.e, e_half, half, st.dedt, due)
             for name, rate in integrated:
-                _kick(st.extra, name, x_half[name], half, st.extra[rate], due)
+                _kick_into(st.extra[name], x_half[name], half, st.extra[rate], due)
             for stage in self.stages:
                 stage.end_step(self, dt)
             self.particle_steps += st.n if due is None else int(np.count_nonzero(due))
@@ -758,12 +757,10 @@ class Simulation:
                     f = 1 << halvings
                     delta, tick, end = delta / f, tick * f, end * f
                 # the opening kick of their next step
-                v_half[moving] = st.v[moving] + _rows(half[moving], st.a) * st.a[moving]
-                e_half[moving] = st.e[moving] + half[moving] * st.dedt[moving]
+                _kick_into(v_half, st.v, half, st.a, moving)
+                _kick_into(e_half, st.e, half, st.dedt, moving)
                 for name, rate in integrated:
-                    x_half[name][moving] = (st.extra[name][moving]
-                                            + _rows(half[moving], st.extra[rate])
-                                            * st.extra[rate][moving])
+                    _kick_into(x_half[name], st.extra[name], half, st.extra[rate], moving)
         span = end * delta  # the common step (the same after halvings: end grew as delta fell)
         self._eos(st.rho, st.e)
         for stage in self.stages:

@@ -95,6 +95,8 @@ class Stage:
     integrated: dict[str, str] = {}
     #: extra array name -> (units, description), for output metadata
     extra_meta: dict[str, tuple[str, str]] = {}
+    #: True if the stage keeps state on particle pairs (block time steps refuse it)
+    stress_points: bool = False
 
     def setup(self, sim: Simulation) -> None:
         """Allocate this stage's arrays in ``sim.state.extra`` (skip those present: restart)."""
