@@ -16,6 +16,17 @@ import numpy as np
 _AXES = {"x": 0, "y": 1, "z": 2}
 
 
+def extend_to_ghosts(arr: np.ndarray, src: np.ndarray | None) -> np.ndarray:
+    """``arr[src]`` for a per-particle array (n, ...) and the source index of an extended
+    set (the real particles 0..n-1 in order, then each ghost's source; None: no ghosts).
+    Copies the real rows whole and gathers only the ghosts' (NumPy's row gather of a
+    (n, 2) array costs ten times the copy)."""
+    if src is None:
+        return arr
+    n = arr.shape[0]
+    return np.concatenate((arr, arr[src[n:]]))
+
+
 @dataclass(frozen=True)
 class Ghosts:
     """Ghost particles: their real source, position, velocity (n_ghost rows) and the sign
@@ -52,16 +63,21 @@ class GhostPlan:
         return self.source.shape[0]
 
     def apply(self, x: np.ndarray, v: np.ndarray) -> Ghosts:
-        all_x, all_v = [x], [v]
-        for batch in self.batches:
-            cx = np.concatenate(all_x)
-            cv = np.concatenate(all_v)
-            for parents, ax, kind, value in batch:
-                all_x.append(_image_positions(cx, parents, ax, kind, value))
-                all_v.append(_image_vectors(cv, parents, ax, kind))
+        xe, ve = self.extended(x, v)
         n = self.n_real
-        return Ghosts(source=self.source, x=np.concatenate(all_x)[n:],
-                      v=np.concatenate(all_v)[n:], flip=self.flip)
+        return Ghosts(source=self.source, x=xe[n:], v=ve[n:], flip=self.flip)
+
+    def extended(self, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities of the real particles followed by their ghosts'."""
+        cx, cv = x, v
+        for batch in self.batches:
+            images_x = [_image_positions(cx, parents, ax, kind, value)
+                        for parents, ax, kind, value in batch]
+            images_v = [_image_vectors(cv, parents, ax, kind) for parents, ax, kind, _ in batch]
+            cx, cv = np.concatenate([cx, *images_x]), np.concatenate([cv, *images_v])
+        if cx is x:  # no batch: still a new array, as with ghosts
+            cx, cv = x.copy(), v.copy()
+        return cx, cv
 
 
 def plan_ghosts(boundaries, x: np.ndarray, half_reach) -> GhostPlan:

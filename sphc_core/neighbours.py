@@ -768,6 +768,20 @@ def _filter_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts)
 
 
 @njit_parallel
+def _filter_kept_parallel(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
+    for i in prange(counts.shape[0]):
+        if keep[i]:
+            counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
+
+
+@njit
+def _filter_kept_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
+    for i in range(counts.shape[0]):
+        if keep[i]:
+            counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
+
+
+@njit_parallel
 def _compact_parallel(cand_offsets, kept, offsets, indices):
     for i in prange(offsets.shape[0] - 1):
         _compact_row(i, cand_offsets, kept, offsets, indices)
@@ -873,10 +887,8 @@ class SkinNeighbourSearch:
         the first ``len(keep)`` rows) only the rows where it is True."""
         self.calls += 1
         cand = self._cand
-        if keep is not None:
-            cand = rows_subset(cand, keep)
         if self.skin == 0.0:
-            return cand
+            return cand if keep is None else rows_subset(cand, keep)
         n = xe.shape[0]
         if cand is None or cand.n_particles != n:
             raise RuntimeError("SkinNeighbourSearch.lists called without a matching rebuild")
@@ -886,8 +898,13 @@ class SkinNeighbourSearch:
         parallel = n >= PARALLEL_MIN_PARTICLES
         counts = np.zeros(n, dtype=np.int64)
         kept = np.empty_like(cand.indices)
-        (_filter_parallel if parallel else _filter_serial)(
-            cand.offsets, cand.indices, x, h, 0.5 * self.support, kept, counts[:rows])
+        if keep is None:
+            (_filter_parallel if parallel else _filter_serial)(
+                cand.offsets, cand.indices, x, h, 0.5 * self.support, kept, counts[:rows])
+        else:
+            (_filter_kept_parallel if parallel else _filter_kept_serial)(
+                cand.offsets, cand.indices, x, h, 0.5 * self.support, kept,
+                counts[: min(rows, keep.shape[0])], keep)
         offsets = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(counts, out=offsets[1:])
         indices = np.empty(int(offsets[-1]), dtype=cand.indices.dtype)

@@ -19,7 +19,7 @@ from pydantic import ValidationError
 
 from . import registry
 from .bodies import lattice_points
-from .boundaries import apply_periodic_wrap, plan_ghosts, reflect_at_walls
+from .boundaries import apply_periodic_wrap, extend_to_ghosts, plan_ghosts, reflect_at_walls
 from .deck import Boundary, Deck, MaterialSpec, deck_to_yaml
 from .errors import ConfigError, MaterialError, PhysicsError, UnitError
 from .interfaces import ArtificialViscosity, EquationOfState, Kernel
@@ -28,6 +28,7 @@ from .neighbours import SkinNeighbourSearch, rows_and_neighbours, rows_subset
 from .sph import (
     density_loop,
     hydro_loop,
+    kick_rows,
     limit_step_ratio,
     pair_length,
     ring_loop,
@@ -225,7 +226,14 @@ def _kick_into(target: np.ndarray, base: np.ndarray, half, rate: np.ndarray, row
     if rows is None:
         target[...] = base + _rows(half, rate) * rate
     else:
-        target[rows] = base[rows] + _rows(half[rows], rate) * rate[rows]
+        kick_rows(_by_row(target), _by_row(base), half, _by_row(rate), rows)
+
+
+def _by_row(arr: np.ndarray) -> np.ndarray:
+    """A C-contiguous per-particle array as a (n, k) view (writes reach ``arr``)."""
+    if not arr.flags.c_contiguous:
+        raise ValueError("per-particle arrays of the state are C-contiguous")
+    return arr.reshape(arr.shape[0], -1)
 
 
 #: block time steps: the shortest step may be halved this many times within one common step
@@ -419,32 +427,30 @@ class Simulation:
                                            * hs) if self.boundaries else None)
         plan = self.ghost_plan
         if plan is not None:
-            g = plan.apply(x, v)
-            src = np.concatenate([np.arange(st.n), g.source])
-            xe = np.concatenate([x, g.x])
-            ve = np.concatenate([v, g.v])
+            src = np.concatenate([np.arange(st.n), plan.source])
+            xe, ve = plan.extended(x, v)
         else:
             src, xe, ve = None, x, v
-        he = h if src is None else h[src]
+        he = extend_to_ghosts(h, src)
         if stale:
-            active = None if src is None else st.active[src]
+            active = None if src is None else extend_to_ghosts(st.active, src)
             if src is None and not st.active.all():
                 active = st.active
-            search.rebuild(xe, hs if src is None else hs[src], active, x, h, hs, st.active)
+            search.rebuild(xe, extend_to_ghosts(hs, src), active, x, h, hs, st.active)
         self.halo = None if due is None else rows_and_neighbours(search.candidates, due, src)
         nl = search.lists(xe, he, rows=st.n, keep=self.halo)
         self._last_lists = (nl, src)  # for cfl_length and the step levels (all rows at the end)
         return nl, xe, ve, src
 
     def _ext(self, arr, src):
-        return arr if src is None else arr[src]
+        return extend_to_ghosts(arr, src)
 
     def ext_vector(self, arr: np.ndarray, src) -> np.ndarray:
         """A per-particle vector (n, dim) extended to the ghosts of the last neighbour search
         as velocities are (components mirrored across walls)."""
         if src is None:
             return arr
-        out = arr[src]
+        out = extend_to_ghosts(arr, src)
         out[arr.shape[0]:] *= self.ghost_plan.flip
         return out
 
@@ -736,13 +742,14 @@ class Simulation:
             v_drift = self.ext_vector(v_half, src)
             hoop_sums = self._density(nl, xe, src, v_drift, ve)
             rates = ["a", "dedt"] + [rate for _, rate in integrated]
-            kept = None if due is None else {r: self._array(r)[~due] for r in rates}
+            kept = None if due is None else {r: self._array(r).copy() for r in rates}
             self._evaluate_after_density(EvalContext(
                 nl if due is None else rows_subset(nl, due), xe, ve, src, e_pred, x_pred, dt,
                 v_drift, hoop_rates=self._hoop_rates(hoop_sums), due=due, halo=self.halo))
             if kept is not None:  # in mid-step: they kick with the rates they began with
+                idle = ~due
                 for r, old in kept.items():
-                    self._array(r)[~due] = old
+                    np.copyto(self._array(r), old, where=_rows(idle, old))
             # the closing kick of the particles whose step ends here
             _kick_into(st.v, v_half, half, st.a, due)
             _kick_into(st.e, e_half, half, st.dedt, due)

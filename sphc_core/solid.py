@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .boundaries import extend_to_ghosts
 from .errors import ConfigError, PluginError
 from .jit import DIM_CONSTANTS, njit, prange
 from .specialize import specialize
@@ -512,19 +513,20 @@ def extend_tensor(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray) -> 
     if src is None:
         return arr
     ext = np.empty((src.shape[0], 3, 3))
-    _extend_tensor(arr, src, sign, ext)
+    ext[: arr.shape[0]] = arr
+    image_tensors(ext, src, sign, arr.shape[0])
     return ext
 
 
 @njit
-def _extend_tensor(arr, src, sign, out):
-    n = arr.shape[0]
-    out[:n] = arr
+def image_tensors(ext, src, sign, n):
+    """The ghost rows ``ext[n:]`` of (n + G, 3, 3) tensors from their sources' rows
+    ``ext[:n]``, with mirror parity (in place)."""
     for g in range(src.shape[0] - n):
         j = src[n + g]
         for a in range(3):
             for b in range(3):
-                out[n + g, a, b] = arr[j, a, b] * (sign[g, a] * sign[g, b])
+                ext[n + g, a, b] = ext[j, a, b] * (sign[g, a] * sign[g, b])
 
 
 def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
@@ -533,7 +535,7 @@ def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
     if src is None:
         return arr
     n = arr.shape[0]
-    ext = arr[src]
+    ext = extend_to_ghosts(arr, src)
     if sign.shape[0]:
         for c, (a, b) in enumerate(COMPONENTS[dim]):
             ext[n:, c] *= sign[:, a] * sign[:, b]
@@ -823,6 +825,14 @@ class SolidStageBase(Stage):
             buf = self._buffers[name] = np.zeros(shape)
         return buf
 
+    def _scratch_rows(self, name: str, rows: int, tail: tuple) -> np.ndarray:
+        """The first ``rows`` rows of a work array (rows, *tail) that grows as needed (the
+        count of ghosts changes from one neighbour search to the next)."""
+        buf = self._buffers.get(name)
+        if buf is None or buf.shape[0] < rows or buf.shape[1:] != tail:
+            buf = self._buffers[name] = np.zeros((max(rows, 1) + rows // 8,) + tail)
+        return buf[:rows]
+
     def _alloc(self, st, name, shape, dtype=np.float64, fill=0.0):
         if name not in st.extra or st.extra[name].shape[0] != st.n:
             st.extra[name] = np.full(shape, fill, dtype=dtype)
@@ -938,7 +948,11 @@ class TensorSolidStage(SolidStageBase):
         self._no_tension_if_fractured(st)
         # every row the passes below compute is written in full (rows they skip in a block
         # substep are read by nobody), so the arrays are kept from one evaluation to the next
-        lg, bm, pm, rm = (self._scratch(name, (n, 3, 3)) for name in ("lg", "bm", "pm", "rm"))
+        lg, bm = (self._scratch(name, (n, 3, 3)) for name in ("lg", "bm"))
+        # P and R are written into the first rows of their ghost-extended arrays
+        n_ext = ctx.xe.shape[0]
+        pm_ext, rm_ext = (self._scratch_rows(name, n_ext, (3, 3)) for name in ("pm", "rm"))
+        pm, rm = pm_ext[:n], rm_ext[:n]
         g = self._scratch("g", (n,))
         s_used, s_trial = self._scratch("s_used", (n, nc)), self._scratch("s_trial", (n, nc))
         # the stress drifts with the half-step velocity at the new positions, as x does
@@ -971,9 +985,11 @@ class TensorSolidStage(SolidStageBase):
             st.extra["dSdt"][inactive] = 0.0
         st.extra["S"][:] = s_trial
         sign, _ = ghost_images(sim, ctx.xe, ctx.src)
-        self._pm = extend_tensor(pm, ctx.src, sign)
-        self._rm = extend_tensor(rm, ctx.src, sign)
-        self._use_as = bool(opts.artificial_stress > 0.0 and np.any(rm != 0.0))
+        if ctx.src is not None:
+            image_tensors(pm_ext, ctx.src, sign, n)
+            image_tensors(rm_ext, ctx.src, sign, n)
+        self._pm, self._rm = pm_ext, rm_ext
+        self._use_as = bool(opts.artificial_stress > 0.0 and rm.any())
 
     #: the viscosity's per-particle switch (``particle_factor``) is applied here
     applies_viscosity_factor = True

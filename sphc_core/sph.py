@@ -230,3 +230,15 @@ def limit_step_ratio(ticks, src, offsets, nbrs, n_real):
             if cap < ticks[i]:
                 ticks[i] = cap
                 changed = True
+
+
+@njit
+def kick_rows(target, base, half, rate, rows):
+    """Block time steps: target_i = base_i + half_i rate_i for the particles with
+    ``rows[i]`` (arrays (n, k); the same arithmetic as the NumPy expression, in one pass
+    without temporaries)."""
+    for i in range(target.shape[0]):
+        if rows[i]:
+            f = half[i]
+            for c in range(target.shape[1]):
+                target[i, c] = base[i, c] + f * rate[i, c]

@@ -25,6 +25,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .boundaries import extend_to_ghosts
+
 if TYPE_CHECKING:
     from .neighbours import NeighbourList
     from .simulation import Simulation
@@ -85,7 +87,7 @@ class EvalContext:
         return self.hoop_rates[1]
 
     def ext(self, arr: np.ndarray) -> np.ndarray:
-        return arr if self.src is None else arr[self.src]
+        return extend_to_ghosts(arr, self.src)
 
 
 class Stage:

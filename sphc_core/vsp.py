@@ -55,6 +55,7 @@ import math
 
 import numpy as np
 
+from .boundaries import extend_to_ghosts
 from .jit import DIM_CONSTANTS, njit, njit_parallel, prange
 from .solid import (
     COMPONENT_NAMES,
@@ -252,7 +253,7 @@ def extend_packed_matrix(arr, src, sign, dim):
     if src is None:
         return arr
     n = arr.shape[0]
-    ext = arr[src]
+    ext = extend_to_ghosts(arr, src)
     if sign.shape[0]:
         comps = COMPONENTS[dim]
         par = np.stack([sign[:, a] * sign[:, b] for a, b in comps], axis=1)
@@ -967,7 +968,7 @@ class VSPSolidStage(SolidStageBase):
         src = self._src
 
         def ext(arr):
-            return arr if src is None else arr[src]
+            return extend_to_ghosts(arr, src)
 
         rho_e, p_e, t_e, ph_e, h_e = (ext(a) for a in (st.rho, st.p, st.T, st.phase, st.h))
         for sl, model in self.material_ranges(sim):
