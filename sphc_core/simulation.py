@@ -26,6 +26,7 @@ from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import SkinNeighbourSearch, rows_and_neighbours, rows_subset
 from .sph import (
+    copy_rows,
     density_loop,
     hydro_loop,
     kick_rows,
@@ -404,7 +405,7 @@ class Simulation:
     def ring_sums(self, nl, xe, src, *weights) -> np.ndarray:
         """(n, k): the kernel sums sum_j w_j W_ij of k per-particle weights, one pass."""
         st = self.state
-        w = np.stack([self._ext(a, src) for a in weights], axis=1)
+        w = self._ext(np.stack(weights, axis=1), src)
         out = np.zeros((st.n, len(weights)))
         sums_loop(self.models.kernel)(xe, w, self._ext(st.h, src), nl.offsets, nl.indices,
                                       st.n, st.dim, out)
@@ -749,7 +750,7 @@ class Simulation:
             if kept is not None:  # in mid-step: they kick with the rates they began with
                 idle = ~due
                 for r, old in kept.items():
-                    np.copyto(self._array(r), old, where=_rows(idle, old))
+                    copy_rows(_by_row(self._array(r)), _by_row(old), idle)
             # the closing kick of the particles whose step ends here
             _kick_into(st.v, v_half, half, st.a, due)
             _kick_into(st.e, e_half, half, st.dedt, due)

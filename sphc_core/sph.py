@@ -242,3 +242,12 @@ def kick_rows(target, base, half, rate, rows):
             f = half[i]
             for c in range(target.shape[1]):
                 target[i, c] = base[i, c] + f * rate[i, c]
+
+
+@njit
+def copy_rows(target, source, rows):
+    """target_i = source_i for the particles with ``rows[i]`` (arrays (n, k))."""
+    for i in range(target.shape[0]):
+        if rows[i]:
+            for c in range(target.shape[1]):
+                target[i, c] = source[i, c]
