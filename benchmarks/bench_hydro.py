@@ -50,11 +50,11 @@ def bench(n: int, dim: int, steps: int) -> dict:
     st = sim.state
     nl, xe, ve, src = sim._neighbours(st.x, st.v, st.h)
     visc = sim.models.viscosity
-    hydro_rates = hydro_loop(sim.models.kernel, visc)
-    summation_density = density_loop(sim.models.kernel)
+    hydro_rates = hydro_loop(sim.models.kernel, visc, st.dim)
+    summation_density = density_loop(sim.models.kernel, st.dim)
     mu = np.zeros(st.n)
     args = (xe, ve, st.m, st.h, st.rho, st.p, st.cs, nl.offsets, nl.indices, st.n,
-            visc.coefficients(), st.dim, st.a, st.dedt, mu)
+            visc.coefficients(), st.a, st.dedt, mu)
     hydro_rates(*args)
     reps = max(1, int(2e7 // max(nl.indices.size, 1)))
     t0, c0 = time.perf_counter(), time.process_time()
@@ -66,7 +66,7 @@ def bench(n: int, dim: int, steps: int) -> dict:
     t0 = time.perf_counter()
     for _ in range(reps):
         summation_density(xe, st.m, st.h, st.rho_corr, np.zeros(st.n), nl.offsets, nl.indices,
-                          st.n, st.dim, st.rho)
+                          st.n, st.rho)
     t_density = (time.perf_counter() - t0) / reps
     from sphc_core.neighbours import find_neighbours
 

@@ -407,8 +407,8 @@ class Simulation:
         st = self.state
         w = self._ext(np.stack(weights, axis=1), src)
         out = np.zeros((st.n, len(weights)))
-        sums_loop(self.models.kernel)(xe, w, self._ext(st.h, src), nl.offsets, nl.indices,
-                                      st.n, st.dim, out)
+        sums_loop(self.models.kernel, st.dim)(xe, w, self._ext(st.h, src), nl.offsets,
+                                              nl.indices, st.n, out)
         return out
 
     def _neighbours(self, x, v, h, due=None):
@@ -466,9 +466,9 @@ class Simulation:
             resid = np.zeros(st.n)
         if not self.cylindrical:
             out = st.rho if self.halo is None else np.empty(st.n)
-            density_loop(self.models.kernel)(
+            density_loop(self.models.kernel, st.dim)(
                 xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
-                self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, st.dim, out)
+                self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, out)
             if self.halo is not None:
                 st.rho[self.halo] = out[self.halo]
             return None
@@ -525,10 +525,10 @@ class Simulation:
         if self.cylindrical:
             self._ring_rates(ctx, mu_max)
         else:
-            hydro_loop(self.models.kernel, visc)(
+            hydro_loop(self.models.kernel, visc, st.dim)(
                 xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho, src),
                 self._ext(st.p, src), self._ext(st.cs, src), nl.offsets, nl.indices, st.n,
-                visc.coefficients(), st.dim, st.a, st.dedt, mu_max)
+                visc.coefficients(), st.a, st.dedt, mu_max)
         inactive = ~st.active
         if inactive.any():
             st.a[inactive] = 0.0

@@ -618,7 +618,7 @@ def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps
 
 
 def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
-                 dim, use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out):
+                 use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
     ``kernel_dwdr``, ``visc_pi`` bound by ``specialize``):
@@ -641,6 +641,7 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
     With ``hoop_w`` (extended, non-empty: cylindrical runs) it also sums
     hoop_out_i = sum_j hoop_w_j W_ij, self term included, for the hoop force
     (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums``."""
+    dim = space_dim()  # noqa: F821 (bound by specialize: a constant, its branches fold)
     inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
     quartic = as_exp == 4.0
     hoop = hoop_w.shape[0] > 0
@@ -1014,7 +1015,7 @@ class TensorSolidStage(SolidStageBase):
         mu_max = np.zeros(st.n)
         cyl = getattr(sim, "cylindrical", False)
         loop = specialize(tensor_rates, parallel=True, kernel_w=w, kernel_dwdr=dw,
-                          visc_pi=visc.pair_function())
+                          visc_pi=visc.pair_function(), space_dim=DIM_CONSTANTS[self.dim])
         # cylindrical: with the ring weights the pair terms are the partners of the ring
         # density and of L (docs/physics.md, "Forces: the exact partners"); the pressure
         # without the quiet-start factor c, as in planar runs: the stress force has none,
@@ -1024,7 +1025,7 @@ class TensorSolidStage(SolidStageBase):
         hoop_sum = np.zeros(st.n if cyl else 0)
         loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
              ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
-             ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self.dim, self._use_as,
+             ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor, hoop_w,
              st.a, st.dedt, mu_max, hoop_sum)
         if cyl:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 
-from .jit import njit, prange
+from .jit import DIM_CONSTANTS, njit, prange
 from .specialize import specialize
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -30,12 +30,13 @@ def pair_separation(x, i, j, dim):
     return dx, dy, dz, dx * dx + dy * dy + dz * dz
 
 
-def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, dim, rho_out):
+def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, rho_out):
     """rho_i = rho_corr_i * sum_j m_j W(|x_i - x_j|, h_ij) + rho_resid_i, self term included
     (kg/m^3). ``rho_corr`` is the quiet-start factor rho0 / S_i(t = 0) of a solid (1 for
     gases); ``rho_resid`` the last-bit residual rho0 - rho_corr S_i(0) (exact, Sterbenz),
     so a body at rest gets rho0 back bit for bit every step: a held body that wakes is then
     in the state it would have had (the run-time savers rely on it)."""
+    dim = space_dim()  # noqa: F821 (bound by specialize: a constant, its branches fold)
     for i in prange(n_real):
         s = m[i] * kernel_w(0.0, h[i], dim)
         for k in range(offsets[i], offsets[i + 1]):
@@ -45,8 +46,8 @@ def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, dim, 
         rho_out[i] = rho_corr[i] * s + rho_resid[i]
 
 
-def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, dim, a_out,
-                dedt_out, mu_max_out):
+def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_out, dedt_out,
+                mu_max_out):
     """Momentum and energy equations (SPEC section 2; Monaghan 1992 Eqs. 3.4 and 4.1).
 
     dv_i/dt = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
@@ -54,6 +55,7 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, dim,
     The viscous work is split equally between i and j, so sum m (e + v^2/2) is conserved.
     mu_max_out gets max_j |mu_ij| for the viscous time-step limit.
     """
+    dim = space_dim()  # noqa: F821 (bound by specialize)
     for i in prange(n_real):
         pr_i = p[i] / (rho[i] * rho[i])
         ax = 0.0
@@ -155,9 +157,10 @@ def ring_loop(kernel, viscosity):
                       visc_pi=viscosity.pair_function())
 
 
-def kernel_sums(x, w, h, offsets, nbrs, n_real, dim, out):
+def kernel_sums(x, w, h, offsets, nbrs, n_real, out):
     """out[i, c] = sum_j w[j, c] W(|x_i - x_j|, h_ij), self term included: several kernel
     sums in one pass over the neighbours (the cylindrical density and hoop terms)."""
+    dim = space_dim()  # noqa: F821 (bound by specialize)
     nc = w.shape[1]
     for i in prange(n_real):
         w0 = kernel_w(0.0, h[i], dim)
@@ -171,20 +174,22 @@ def kernel_sums(x, w, h, offsets, nbrs, n_real, dim, out):
                 out[i, c] += w[j, c] * wk
 
 
-def sums_loop(kernel):
-    """``kernel_sums`` compiled for this kernel plugin."""
-    return specialize(kernel_sums, parallel=True, kernel_w=kernel.functions()[0])
+def sums_loop(kernel, dim: int):
+    """``kernel_sums`` compiled for this kernel plugin and dimension."""
+    return specialize(kernel_sums, parallel=True, kernel_w=kernel.functions()[0],
+                      space_dim=DIM_CONSTANTS[dim])
 
 
-def density_loop(kernel):
-    """``summation_density`` compiled for this kernel plugin."""
-    return specialize(summation_density, parallel=True, kernel_w=kernel.functions()[0])
+def density_loop(kernel, dim: int):
+    """``summation_density`` compiled for this kernel plugin and dimension."""
+    return specialize(summation_density, parallel=True, kernel_w=kernel.functions()[0],
+                      space_dim=DIM_CONSTANTS[dim])
 
 
-def hydro_loop(kernel, viscosity):
-    """``hydro_rates`` compiled for this kernel and viscosity plugin."""
+def hydro_loop(kernel, viscosity, dim: int):
+    """``hydro_rates`` compiled for this kernel and viscosity plugin and dimension."""
     return specialize(hydro_rates, parallel=True, kernel_dwdr=kernel.functions()[1],
-                      visc_pi=viscosity.pair_function())
+                      visc_pi=viscosity.pair_function(), space_dim=DIM_CONSTANTS[dim])
 
 
 @njit
