@@ -548,7 +548,7 @@ def extend_packed(arr: np.ndarray, src: np.ndarray | None, sign: np.ndarray,
 
 
 def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps_p, damage, d_out,
-                          eps_as, dim, nc, coeffs, stress_force, plastic_rate, rate_p,
+                          eps_as, nc, coeffs, stress_force, plastic_rate, rate_p,
                           g_out, ds_out, rate_out, pm_out, rm_out, s_trial, s_out):
     """Per particle of one material: shear modulus, Jaumann rate at S_n, the trial stress
     S_n + dt dS/dt (drifted with the half-step velocity gradient ``lg``), the stress the
@@ -560,6 +560,7 @@ def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps
     ``EvalContext.roles``): 2 finishing a step; 1 in mid-step next to one, which keeps S,
     its rates and dS/dt (its ``lg`` is not computed) and only gets the force's stress, P
     and R at the present state; 0 untouched."""
+    dim = space_dim()  # noqa: F821 (bound by specialize: the loops over it unroll)
     # chunks of 256 particles on the threads, each with its own scratch arrays
     for chunk in prange((hi - lo + 255) // 256):
         s = np.empty(nc)
@@ -971,9 +972,10 @@ class TensorSolidStage(SolidStageBase):
             shear, flow, _, coeffs, _ = self.model_kernels(model)
             if model is None:
                 coeffs = np.array([0.0, 0.0])
-            specialize(_tensor_particle_pass, parallel=True, shear_fn=shear, flow_fn=flow)(
+            specialize(_tensor_particle_pass, parallel=True, shear_fn=shear, flow_fn=flow,
+                       space_dim=DIM_CONSTANTS[dim])(
                 sl.start, sl.stop, dt_of, role, st.extra["S"], lg, bm, st.rho, st.p, st.T,
-                st.phase, st.extra["eps_p"], damage, d_out, float(opts.artificial_stress), dim,
+                st.phase, st.extra["eps_p"], damage, d_out, float(opts.artificial_stress),
                 nc, coeffs, opts.kernel_correction == "full", self.plastic_rate(model),
                 st.extra["eps_rate_p"], g, st.extra["dSdt"], rate, pm, rm, s_trial, s_used)
         self._g = g
