@@ -68,7 +68,7 @@ def test_sedov_2d_energy(blast, request):
     pairs whose particles sample their rates at different times across the shock (with
     every particle on the shortest level the same code gives 2.7e-4). Not met; waking a
     particle when the shock reaches it, with its half-kick corrected (Saitoh & Makino 2009;
-    Durier & Dalla Vecchia 2012), is what to try."""
+    Durier & Dalla Vecchia 2012), gave 7.09e-3 (session 11, not kept; docs/physics.md)."""
     levels, (st, e0, _) = blast
     if levels > 1:
         request.applymarker(pytest.mark.xfail(strict=True, reason=(
