@@ -756,26 +756,14 @@ def _compact_row(i, cand_offsets, kept, offsets, indices):
 
 
 @njit_parallel
-def _filter_parallel(cand_offsets, cand_indices, x, h, half_support, kept, counts):
-    for i in prange(counts.shape[0]):
-        counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
-
-
-@njit
-def _filter_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts):
-    for i in range(counts.shape[0]):
-        counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
-
-
-@njit_parallel
-def _filter_kept_parallel(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
+def _filter_parallel(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
     for i in prange(counts.shape[0]):
         if keep[i]:
             counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
 
 
 @njit
-def _filter_kept_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
+def _filter_serial(cand_offsets, cand_indices, x, h, half_support, kept, counts, keep):
     for i in range(counts.shape[0]):
         if keep[i]:
             counts[i] = _filter_row(i, cand_offsets, cand_indices, x, h, half_support, kept)
@@ -899,12 +887,10 @@ class SkinNeighbourSearch:
         counts = np.zeros(n, dtype=np.int64)
         kept = np.empty_like(cand.indices)
         if keep is None:
-            (_filter_parallel if parallel else _filter_serial)(
-                cand.offsets, cand.indices, x, h, 0.5 * self.support, kept, counts[:rows])
-        else:
-            (_filter_kept_parallel if parallel else _filter_kept_serial)(
-                cand.offsets, cand.indices, x, h, 0.5 * self.support, kept,
-                counts[: min(rows, keep.shape[0])], keep)
+            keep = np.ones(rows, dtype=np.bool_)
+        (_filter_parallel if parallel else _filter_serial)(
+            cand.offsets, cand.indices, x, h, 0.5 * self.support, kept,
+            counts[: min(rows, keep.shape[0])], keep)
         offsets = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(counts, out=offsets[1:])
         indices = np.empty(int(offsets[-1]), dtype=cand.indices.dtype)
