@@ -54,7 +54,7 @@ def bench(n: int, dim: int, steps: int) -> dict:
     summation_density = density_loop(sim.models.kernel, st.dim)
     mu = np.zeros(st.n)
     args = (xe, ve, st.m, st.h, st.rho, st.p, st.cs, nl.offsets, nl.indices, st.n,
-            visc.coefficients(), st.a, st.dedt, mu)
+            visc.coefficients(), st.a, st.dedt, mu, np.zeros((0, 4)))
     hydro_rates(*args)
     reps = max(1, int(2e7 // max(nl.indices.size, 1)))
     t0, c0 = time.perf_counter(), time.process_time()
@@ -63,6 +63,13 @@ def bench(n: int, dim: int, steps: int) -> dict:
     t_force = (time.perf_counter() - t0) / reps
     # CPU time of all threads: pairs per core-second, robust to other load on the machine
     cpu_force = (time.process_time() - c0) / reps
+    # the same loop storing every pair's terms, as block time steps do (sph.pair_kicks)
+    stored = args[:-1] + (np.empty((nl.indices.size, 4)),)
+    hydro_rates(*stored)
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        hydro_rates(*stored)
+    t_store = (time.perf_counter() - t0) / reps
     t0 = time.perf_counter()
     for _ in range(reps):
         summation_density(xe, st.m, st.h, st.rho_corr, np.zeros(st.n), nl.offsets, nl.indices,
@@ -81,6 +88,7 @@ def bench(n: int, dim: int, steps: int) -> dict:
     return dict(n=st.n, dim=dim, pairs_per_particle=nl.indices.size / st.n,
                 force_pairs_per_s=nl.indices.size / t_force,
                 force_pairs_per_cpu_s=nl.indices.size / cpu_force,
+                stored_pairs_per_s=nl.indices.size / t_store,
                 density_pairs_per_s=nl.indices.size / t_density,
                 search_s=t_search, step_s=t_step, particle_steps_per_s=st.n / t_step)
 
@@ -94,14 +102,14 @@ def main() -> None:
     print(f"threads: {numba.get_num_threads()} (cores {os.cpu_count()})")
     print(f"load average: {os.getloadavg()[0]:.2f}")
     print(f"{'dim':>3} {'N':>9} {'nbrs':>5} {'force pairs/s':>14} {'per core-s':>11} "
-          f"{'density pairs/s':>16} "
+          f"{'stored':>9} {'density pairs/s':>16} "
           f"{'search s':>9} {'step s':>8} {'particle-steps/s':>17}")
     for dim in (int(d) for d in args.dims.split(",")):
         for n in (int(float(s)) for s in args.sizes.split(",")):
             r = bench(n, dim, args.steps)
             print(f"{dim:>3} {r['n']:>9} {r['pairs_per_particle']:>5.0f} "
                   f"{r['force_pairs_per_s']:>14.3g} {r['force_pairs_per_cpu_s']:>11.3g} "
-                  f"{r['density_pairs_per_s']:>16.3g} "
+                  f"{r['stored_pairs_per_s']:>9.3g} {r['density_pairs_per_s']:>16.3g} "
                   f"{r['search_s']:>9.3f} {r['step_s']:>8.3f} {r['particle_steps_per_s']:>17.3g}",
                   flush=True)
 

@@ -943,6 +943,48 @@ def _subset_copy(offsets, indices, keep, new_offsets, out):
                 out[o + k - offsets[i]] = indices[k]
 
 
+def force_lists(nl: NeighbourList, due: np.ndarray, halo: np.ndarray,
+                src: np.ndarray | None) -> NeighbourList:
+    """Block time steps: the lists the force loops run over when the particles ``due``
+    finish a step: a due row keeps its whole list, another ``halo`` row only its due
+    neighbours (ghosts count as their source ``src[j]``; the pairs it is kicked through,
+    ``sph.pair_kicks``), every other row is empty."""
+    owner = np.arange(nl.offsets.shape[0] - 1) if src is None else src
+    offsets = np.zeros(nl.offsets.shape[0], dtype=np.int64)
+    _force_counts(nl.offsets, nl.indices, due, halo, owner, offsets)
+    indices = np.empty(int(offsets[-1]), dtype=nl.indices.dtype)
+    _force_copy(nl.offsets, nl.indices, due, halo, owner, offsets, indices)
+    return _frozen(offsets, indices)
+
+
+@njit
+def _force_counts(offsets, indices, due, halo, owner, out):
+    for i in range(offsets.shape[0] - 1):
+        c = 0
+        if i < due.shape[0]:
+            if due[i]:
+                c = offsets[i + 1] - offsets[i]
+            elif halo[i]:
+                for k in range(offsets[i], offsets[i + 1]):
+                    if due[owner[indices[k]]]:
+                        c += 1
+        out[i + 1] = out[i] + c
+
+
+@njit
+def _force_copy(offsets, indices, due, halo, owner, new_offsets, out):
+    for i in range(due.shape[0]):
+        o = new_offsets[i]
+        if due[i]:
+            for k in range(offsets[i], offsets[i + 1]):
+                out[o + k - offsets[i]] = indices[k]
+        elif halo[i]:
+            for k in range(offsets[i], offsets[i + 1]):
+                if due[owner[indices[k]]]:
+                    out[o] = indices[k]
+                    o += 1
+
+
 # --------------------------------------------------------------------------------------
 # reference
 # --------------------------------------------------------------------------------------

@@ -619,7 +619,7 @@ def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps
 
 
 def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
-                 use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out):
+                 use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out, pair_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
     ``kernel_dwdr``, ``visc_pi`` bound by ``specialize``):
@@ -641,11 +641,14 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
 
     With ``hoop_w`` (extended, non-empty: cylindrical runs) it also sums
     hoop_out_i = sum_j hoop_w_j W_ij, self term included, for the hoop force
-    (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums``."""
+    (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums``.
+    A non-empty ``pair_out`` (nnz, 4) gets every pair's terms (acceleration, de/dt) in its
+    list slot, for ``sph.pair_kicks`` (block time steps)."""
     dim = space_dim()  # noqa: F821 (bound by specialize: a constant, its branches fold)
     inv_wq0 = 1.0 / kernel_w(q0, 1.0, dim) if use_as else 0.0
     quartic = as_exp == 4.0
     hoop = hoop_w.shape[0] > 0
+    store = pair_out.shape[0] > 0
     for i in prange(n_real):
         pr_i = p[i] / (rho[i] * rho[i])
         hoop_sum = hoop_w[i] * kernel_w(0.0, h[i], dim) if hoop else 0.0
@@ -672,6 +675,8 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
             if hoop:
                 hoop_sum += hoop_w[j] * kernel_w(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
             if r2 == 0.0:
+                if store:
+                    pair_out[k, :] = 0.0
                 continue
             vr = w0 * d0 + w1 * d1 + w2 * d2
             r = math.sqrt(r2)
@@ -716,10 +721,19 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
                       + (wi * (pm[i, 2, 2] + fn * rm[i, 2, 2])
                          + wj * (pm[j, 2, 2] + fn * rm[j, 2, 2])) * g2)
             vtg = w0 * t0 + w1 * t1 + w2 * t2
-            a0 += t0 - iso * d0
-            a1 += t1 - iso * d1
-            a2 += t2 - iso * d2
-            de += (wi * pr_i + 0.5 * pi_w) * dw_r * vr - 0.5 * vtg
+            f0 = t0 - iso * d0
+            f1 = t1 - iso * d1
+            f2 = t2 - iso * d2
+            dei = (wi * pr_i + 0.5 * pi_w) * dw_r * vr - 0.5 * vtg
+            a0 += f0
+            a1 += f1
+            a2 += f2
+            de += dei
+            if store:
+                pair_out[k, 0] = f0
+                pair_out[k, 1] = f1
+                pair_out[k, 2] = f2
+                pair_out[k, 3] = dei
         a_out[i, 0] = a0
         if dim > 1:
             a_out[i, 1] = a1
@@ -1025,11 +1039,12 @@ class TensorSolidStage(SolidStageBase):
         s_tt = -(self._s_used[:, 0] + self._s_used[:, 1]) if cyl else None
         hoop_w = sim.hoop_weights(ctx.src, st.p, s_tt) if cyl else np.zeros(0)
         hoop_sum = np.zeros(st.n if cyl else 0)
+        forces = ctx.forces
         loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
              ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
-             ctx.nl.offsets, ctx.nl.indices, st.n, visc.coefficients(), self._use_as,
+             forces.offsets, forces.indices, st.n, visc.coefficients(), self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor, hoop_w,
-             st.a, st.dedt, mu_max, hoop_sum)
+             st.a, st.dedt, mu_max, hoop_sum, ctx.pair_out)
         if cyl:
             sim.add_ring_hoop(ctx.nl, ctx.xe, ctx.src, st.p, s_tt, self._hoop_rate_ve,
                               hoop_sum=hoop_sum)

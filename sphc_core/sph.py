@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 
-from .jit import DIM_CONSTANTS, njit, prange
+from .jit import DIM_CONSTANTS, njit, njit_parallel, prange
 from .specialize import specialize
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -47,15 +47,17 @@ def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, rho_o
 
 
 def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_out, dedt_out,
-                mu_max_out):
+                mu_max_out, pair_out):
     """Momentum and energy equations (SPEC section 2; Monaghan 1992 Eqs. 3.4 and 4.1).
 
     dv_i/dt = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
     de_i/dt =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij
     The viscous work is split equally between i and j, so sum m (e + v^2/2) is conserved.
-    mu_max_out gets max_j |mu_ij| for the viscous time-step limit.
-    """
+    mu_max_out gets max_j |mu_ij| for the viscous time-step limit. A non-empty
+    ``pair_out`` (nnz, 4) gets every pair's terms (acceleration, de/dt) in its list slot,
+    for ``pair_kicks`` (block time steps)."""
     dim = space_dim()  # noqa: F821 (bound by specialize)
+    store = pair_out.shape[0] > 0
     for i in prange(n_real):
         pr_i = p[i] / (rho[i] * rho[i])
         ax = 0.0
@@ -70,6 +72,8 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_ou
             j = nbrs[k]
             dx, dy, dz, r2 = pair_separation(x, i, j, dim)
             if r2 == 0.0:
+                if store:
+                    pair_out[k, :] = 0.0
                 continue  # coincident particles exert no central force
             vr = (vxi - v[j, 0]) * dx
             if dim > 1:
@@ -87,7 +91,13 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_ou
             ax -= f * dx
             ay -= f * dy
             az -= f * dz
-            de += m[j] * (pr_i + 0.5 * pi_ij) * dw_r * vr
+            dei = m[j] * (pr_i + 0.5 * pi_ij) * dw_r * vr
+            de += dei
+            if store:
+                pair_out[k, 0] = -(f * dx)
+                pair_out[k, 1] = -(f * dy)
+                pair_out[k, 2] = -(f * dz)
+                pair_out[k, 3] = dei
         a_out[i, 0] = ax
         if dim > 1:
             a_out[i, 1] = ay
@@ -110,7 +120,7 @@ def ring_pair_weights(ma, mb, rinv_i, j):
 
 
 def ring_hydro_rates(x, v, ma, mb, rinv, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs,
-                     a_out, dedt_out, mu_max_out):
+                     a_out, dedt_out, mu_max_out, pair_out):
     """The pair part of the cylindrical momentum and energy equations (2-D, x = (r, z)):
     ``hydro_rates`` with the ring weights (w, w') = ``ring_pair_weights`` in place of m_j,
 
@@ -119,7 +129,8 @@ def ring_hydro_rates(x, v, ma, mb, rinv, h, rho, p, cs, offsets, nbrs, n_real, v
 
     P = c p (the quiet-start factor c), so the pressure term is minus the gradient of
     sum m e(rho) through the kernels; the hoop part is added by the caller
-    (``Simulation.add_ring_hoop``)."""
+    (``Simulation.add_ring_hoop``). ``pair_out``: as in ``hydro_rates``."""
+    store = pair_out.shape[0] > 0
     for i in prange(n_real):
         pr_i = p[i] / (rho[i] * rho[i])
         ax = 0.0
@@ -130,6 +141,8 @@ def ring_hydro_rates(x, v, ma, mb, rinv, h, rho, p, cs, offsets, nbrs, n_real, v
             j = nbrs[k]
             dx, dy, dz, r2 = pair_separation(x, i, j, 2)
             if r2 == 0.0:
+                if store:
+                    pair_out[k, :] = 0.0
                 continue
             vr = (v[i, 0] - v[j, 0]) * dx + (v[i, 1] - v[j, 1]) * dy
             r = math.sqrt(r2)
@@ -144,7 +157,13 @@ def ring_hydro_rates(x, v, ma, mb, rinv, h, rho, p, cs, offsets, nbrs, n_real, v
             f = (w_own * pr_i + w_other * p[j] / (rho[j] * rho[j]) + w_visc) * dw_r
             ax -= f * dx
             ay -= f * dy
-            de += (w_own * pr_i + 0.5 * w_visc) * dw_r * vr
+            dei = (w_own * pr_i + 0.5 * w_visc) * dw_r * vr
+            de += dei
+            if store:
+                pair_out[k, 0] = -(f * dx)
+                pair_out[k, 1] = -(f * dy)
+                pair_out[k, 2] = 0.0
+                pair_out[k, 3] = dei
         a_out[i, 0] = ax
         a_out[i, 1] = ay
         dedt_out[i] = de
@@ -216,6 +235,20 @@ def pair_length(h, offsets, nbrs, n_real, out):
         out[i] = h[i] if hmin == math.inf else hmin
 
 
+@njit_parallel
+def neighbour_max(values, offsets, nbrs, rows, out):
+    """out_i = the largest of values_i and values_j over i's neighbours, for ``rows``
+    (int64 indices; ``values`` extended to the ghosts)."""
+    for r in prange(rows.shape[0]):
+        i = rows[r]
+        top = values[i]
+        for k in range(offsets[i], offsets[i + 1]):
+            c = values[nbrs[k]]
+            if c > top:
+                top = c
+        out[r] = top
+
+
 @njit
 def limit_step_ratio(ticks, src, offsets, nbrs, n_real):
     """Block time steps: no particle steps more than twice as long as any neighbour
@@ -256,3 +289,60 @@ def copy_rows(target, source, rows):
         if rows[i]:
             for c in range(target.shape[1]):
                 target[i, c] = source[i, c]
+
+
+@njit_parallel
+def pair_kicks(offsets, nbrs, src, pair_rates, a, dedt, due, half, rows, v_from, e_from,
+               v_to, e_to, v_mid, e_mid):
+    """Block time steps: a kick of the rows ``rows`` (bool) at a time where the particles
+    ``due`` (bool) finish a step, from the pair terms the force loop stored
+    (``pair_rates``, (nnz, 4): acceleration, de/dt, in the slots of ``offsets``/``nbrs``):
+
+    kick_i = sum_j min(half_i, half_j) f_ij  [+ half_i (rate_i - sum_j f_ij) if due_i],
+
+    over the listed pairs (each with a due member). Every pair is kicked on the schedule of
+    its shorter-stepping member, with the same weight on both sides, so it exchanges equal
+    and opposite momentum, and its work is done at the times of its kicks; what is not a
+    pair term (the ring hoop force) kicks with the particle's own step. ``half`` (s, (n,)):
+    each particle's half step on the side of the time being closed (or opened); ghosts
+    j >= n count as ``src[j]``. A due row gets v_to = v_from + kick (likewise e), another
+    row, in mid-step, v_mid += kick."""
+    dim = v_to.shape[1]
+    for i in prange(rows.shape[0]):
+        if not rows[i]:
+            continue
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        se = 0.0
+        k0 = 0.0
+        k1 = 0.0
+        k2 = 0.0
+        ke = 0.0
+        for k in range(offsets[i], offsets[i + 1]):
+            w = min(half[i], half[src[nbrs[k]]])
+            s0 += pair_rates[k, 0]
+            s1 += pair_rates[k, 1]
+            s2 += pair_rates[k, 2]
+            se += pair_rates[k, 3]
+            k0 += w * pair_rates[k, 0]
+            k1 += w * pair_rates[k, 1]
+            k2 += w * pair_rates[k, 2]
+            ke += w * pair_rates[k, 3]
+        if due[i]:  # and the rest of its rates (rate - pair sum: 0 in planar hydrodynamics)
+            k0 += half[i] * (a[i, 0] - s0)
+            v_to[i, 0] = v_from[i, 0] + k0
+            if dim > 1:
+                k1 += half[i] * (a[i, 1] - s1)
+                v_to[i, 1] = v_from[i, 1] + k1
+            if dim > 2:
+                k2 += half[i] * (a[i, 2] - s2)
+                v_to[i, 2] = v_from[i, 2] + k2
+            e_to[i] = e_from[i] + ke + half[i] * (dedt[i] - se)
+        else:
+            v_mid[i, 0] += k0
+            if dim > 1:
+                v_mid[i, 1] += k1
+            if dim > 2:
+                v_mid[i, 2] += k2
+            e_mid[i] += ke

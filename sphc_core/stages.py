@@ -31,6 +31,9 @@ if TYPE_CHECKING:
     from .neighbours import NeighbourList
     from .simulation import Simulation
 
+#: ``EvalContext.pair_out`` when nothing is stored
+_NO_PAIRS = np.zeros((0, 4))
+
 
 @dataclass
 class EvalContext:
@@ -64,6 +67,22 @@ class EvalContext:
     #: ... and the particles whose present state they need (``due`` and their neighbours:
     #: density and EOS are fresh only for these); None: all
     halo: np.ndarray | None = None
+    #: ... the lists the force loops run over (the ``due`` rows whole, the other ``halo``
+    #: rows with their due neighbours only; ``neighbours.force_lists``) and the (nnz, 4)
+    #: array they store each pair's acceleration and de/dt in, for ``sph.pair_kicks``;
+    #: None: ``nl``, nothing stored
+    force_nl: NeighbourList | None = None
+    pair_rates: np.ndarray | None = None
+
+    @property
+    def forces(self) -> NeighbourList:
+        """The lists of the force loops: ``force_nl``, or ``nl``."""
+        return self.nl if self.force_nl is None else self.force_nl
+
+    @property
+    def pair_out(self) -> np.ndarray:
+        """``pair_rates``, or an empty (0, 4) array (the force loops then store nothing)."""
+        return _NO_PAIRS if self.pair_rates is None else self.pair_rates
 
     def dt_each(self, n: int) -> np.ndarray:
         """``dt`` per particle, (n,)."""

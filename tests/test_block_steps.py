@@ -60,19 +60,51 @@ def test_sod_with_block_steps_matches_the_exact_solution(sod_runs):
     assert sim.particle_steps < 0.9 * sod_runs[1][0].particle_steps
 
 
-def test_block_steps_conserve_momentum_and_energy_closely(sod_runs):
-    """Pairs whose particles step differently are not kicked symmetrically, so momentum
-    and energy are no longer exact: bounds about ten times the measured drift (momentum
-    7.2e-5 of the scale below, energy 2.5e-6; the global step 2.1e-6)."""
+def test_block_steps_conserve_momentum_to_round_off_and_energy_closely(sod_runs):
+    """Every pair is kicked on its shorter-stepping particle's schedule, with the same
+    weight on both sides (``sph.pair_kicks``), so momentum is exchanged exactly: round-off,
+    as with the global step (before the pair kicks, session 12: 7.2e-5 of the scale below).
+    Energy to the integrator's order: measured 2.9e-6 (the global step 2.1e-6)."""
     sim, p0, e0 = sod_runs[3]
     p1, e1 = totals(sim)
     # the tube's momentum scale: the left gas's mass times its sound speed
     scale = 0.8 * np.sqrt(1.4)
-    assert abs(p1[0] - p0[0]) < 7e-4 * scale
+    assert abs(p1[0] - p0[0]) < 1e-12 * scale
     assert abs(e1 - e0) < 3e-5 * e0
     glob, gp0, ge0 = sod_runs[1]
     gp1, ge1 = totals(glob)
     assert abs(gp1[0] - gp0[0]) < 1e-12 * scale  # the global step: round-off
+
+
+def impact_blocks(levels: int):
+    """A 2024-T81 block hitting another at 3 km/s, 2-D planar, tensor formulation: strength,
+    artificial stress, and the flyer's finer particles and the shocked ones on shorter
+    steps than the resting target's."""
+    return with_levels(deck_from("""\
+        geometry: 2d
+        materials:
+          al: {library: 2024-T81}
+        bodies:
+          - {name: flyer, material: al, shape: {kind: box, lower: ["0 m", "1.05 mm"],
+             upper: ["1 mm", "1.5 mm"]}, spacing: "0.05 mm", velocity: ["0 m/s", "-3 km/s"]}
+          - {name: target, material: al, shape: {kind: box, lower: ["-1 mm", "0 m"],
+             upper: ["2 mm", "1 mm"]}, spacing: "0.1 mm"}
+        run: {t_end: "0.3 us"}
+        output: {snapshots: false}
+        """), levels)
+
+
+def test_a_solid_impact_with_block_steps_conserves_momentum_to_round_off():
+    sim = Simulation.from_deck(impact_blocks(3))
+    p0 = sim.state.total_momentum()
+    scale = float((sim.state.m[:, None] * np.abs(sim.state.v)).sum())
+    levels_seen = set()
+    while not sim.done():
+        sim.step()
+        levels_seen.update(np.unique(sim.state.extra["step_ticks"]).tolist())
+    assert len(levels_seen) > 1  # the particles did step differently
+    p1 = sim.state.total_momentum()
+    assert np.all(np.abs(p1 - p0) <= 1e-12 * scale), (p1 - p0) / scale
 
 
 def test_a_solid_at_rest_stays_at_rest_with_block_steps():

@@ -34,10 +34,11 @@ def gas_box(dim: int, n_side: int, extra: str = ""):
 
 @settings(max_examples=25)
 @given(dim=st.sampled_from([1, 2, 3]), seed=st.integers(0, 2**32 - 1),
-       h_spread=st.floats(1.0, 4.0))
-def test_random_particles_conserve_momentum_to_round_off(dim, seed, h_spread):
+       h_spread=st.floats(1.0, 4.0), levels=st.sampled_from([1, 3]))
+def test_random_particles_conserve_momentum_to_round_off(dim, seed, h_spread, levels):
+    """With the global step and with block time steps (three levels: the pair kicks)."""
     rng = np.random.default_rng(seed)
-    sim = gas_box(dim, {1: 40, 2: 8, 3: 4}[dim])
+    sim = gas_box(dim, {1: 40, 2: 8, 3: 4}[dim], f", step_levels: {levels}")
     s = sim.state
     s.x += rng.uniform(-0.04, 0.04, s.x.shape)
     s.m[:] = rng.uniform(0.3, 3.0, s.n) * 0.1**dim

@@ -61,18 +61,13 @@ def test_sedov_2d_shock_radius(blast):
     assert radius == pytest.approx(radius_exact, rel=0.03)
 
 
-def test_sedov_2d_energy(blast, request):
-    """Walls do no work on a symmetric flow: energy is conserved to the integrator's order
-    (global step: 2.7e-4). With block time steps 7.3e-3 (session 10; two levels 6.9e-3,
-    four 6.7e-3), growing as the shock sweeps outwards, whatever the background pressure:
-    pairs whose particles sample their rates at different times across the shock (with
-    every particle on the shortest level the same code gives 2.7e-4). Not met; waking a
-    particle when the shock reaches it, with its half-kick corrected (Saitoh & Makino 2009;
-    Durier & Dalla Vecchia 2012), gave 7.09e-3 (session 11, not kept; docs/physics.md)."""
-    levels, (st, e0, _) = blast
-    if levels > 1:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=(
-            "block time steps: energy 7.3e-3 in the Sedov blast (bound 1e-3): pairs sample "
-            "their rates at different times across the shock (docs/physics.md)")))
+def test_sedov_2d_energy(blast):
+    """Walls do no work on a symmetric flow: energy is conserved to the integrator's order.
+    Global step: 2.7e-4. Three block time-step levels: 3.1e-4 (two levels 3.0e-4, four
+    3.0e-4), with every pair kicked on its shorter-stepping particle's schedule
+    (``sph.pair_kicks``) and a particle's level set by its neighbours' fastest sound speed
+    (session 12). Before: 7.3e-3 (a strict xfail), and 1.25e-3 with the pair kicks alone:
+    the cold gas took its long steps through the shock's arrival (docs/physics.md)."""
+    _, (st, e0, _) = blast
     e1 = st.kinetic_energy() + st.internal_energy()
     assert e1 == pytest.approx(e0, rel=1e-3)
