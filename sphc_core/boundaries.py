@@ -167,10 +167,11 @@ def apply_periodic_wrap(boundaries, x: np.ndarray) -> None:
         col[col >= b.upper] -= length
 
 
-def reflect_at_walls(boundaries, x: np.ndarray, v: np.ndarray) -> int:
+def reflect_at_walls(boundaries, x: np.ndarray, *velocities: np.ndarray) -> int:
     """Mirror back (in place) a particle that moved through a mirror wall, its normal
-    velocity turned inwards; returns how many. At the wall plane a particle and its own
-    ghost coincide and exert no force on each other, so nothing else stops it there."""
+    velocity (in each of ``velocities``) turned inwards; returns how many. At the wall
+    plane a particle and its own ghost coincide and exert no force on each other, so
+    nothing else stops it there."""
     count = 0
     for b in boundaries:
         if b.kind != "wall":
@@ -178,15 +179,17 @@ def reflect_at_walls(boundaries, x: np.ndarray, v: np.ndarray) -> int:
         ax = _AXES[b.axis]
         if ax >= x.shape[1]:
             continue
-        col, vel = x[:, ax], v[:, ax]
+        col = x[:, ax]
         if b.lower is not None:
             out = col < b.lower
             col[out] = 2.0 * b.lower - col[out]
-            vel[out] = np.abs(vel[out])
+            for v in velocities:
+                v[out, ax] = np.abs(v[out, ax])
             count += int(out.sum())
         if b.upper is not None:
             out = col > b.upper
             col[out] = 2.0 * b.upper - col[out]
-            vel[out] = -np.abs(vel[out])
+            for v in velocities:
+                v[out, ax] = -np.abs(v[out, ax])
             count += int(out.sum())
     return count

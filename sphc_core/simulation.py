@@ -749,12 +749,14 @@ class Simulation:
         while tick < end:
             tick += 1
             st.x += delta * v_half * act
+            # block time steps: the velocity at the step's start predicts, so it turns too
+            turned = (v_half,) if ticks is None else (v_half, st.v)
             if self.cylindrical:
                 # first, so the axis (also a mirror wall in self.boundaries) counts its own
-                self._reflect_at_axis(st.x, v_half)
+                self._reflect_at_axis(st.x, *turned)
             if self.boundaries:
                 apply_periodic_wrap(self.boundaries, st.x)
-                crossed = reflect_at_walls(self.boundaries, st.x, v_half)
+                crossed = reflect_at_walls(self.boundaries, st.x, *turned)
                 if crossed:
                     self.wall_reflections = getattr(self, "wall_reflections", 0) + crossed
             if ticks is None:
@@ -772,7 +774,7 @@ class Simulation:
                     due = None
                 else:
                     dt = np.where(due, dt, 0.0)
-            if opening is None:
+            if ticks is None:
                 v_pred = v_half + _rows(tau, st.a) * st.a
                 e_pred = e_half + tau * st.dedt
             else:
@@ -941,7 +943,7 @@ class Simulation:
             np.maximum(h, floor[rows], out=h)
         st.h[rows] = h
 
-    def _reflect_at_axis(self, x: np.ndarray, v_half: np.ndarray) -> None:
+    def _reflect_at_axis(self, x: np.ndarray, *velocities: np.ndarray) -> None:
         """A ring cannot cross the axis, nor come closer to it than ``sph.axis_clearance``
         of its h: there it is mirrored back, radial velocity outwards. Why the clearance:
         the ring terms go as 1/r (the hoop force p/(rho r), v_r/r, the areal mass
@@ -955,7 +957,8 @@ class Simulation:
             self.axis_reflections = getattr(self, "axis_reflections", 0) + int(crossed.sum())
             self.axis_clearances = getattr(self, "axis_clearances", 0) + int(bad.sum())
             x[bad, 0] = np.maximum(np.abs(x[bad, 0]), r_min[bad])
-            v_half[bad, 0] = np.abs(v_half[bad, 0])
+            for v in velocities:
+                v[bad, 0] = np.abs(v[bad, 0])
 
     def _check_finite(self) -> None:
         st = self.state
