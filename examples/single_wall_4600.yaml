@@ -8,7 +8,7 @@ scenario:
     - {name: plate, material: 2024-T81, thickness: "2 mm", radius: "7.5 mm"}
   resolution: {wall_particles: 34}
   t_end: "10 us"
-# add step_levels: 3 to run: for block time steps (about 1.4x (single wall) and 1.9x
-# (Whipple) faster on two cores; docs/physics.md, "Block time steps", docs/impact.md)
+# Impact scenarios take three block time-step levels unless run.step_levels says
+# otherwise (step_levels: 1 is the global step; docs/physics.md, docs/impact.md).
 run: {t_end: "10 us", output_every: "0.5 us"}
 output: {dir: single_wall_4600}

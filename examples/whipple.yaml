@@ -14,7 +14,7 @@ scenario:
        standoff: "120 mm", particles: 15}
   resolution: {size_ratio: [0.75, 1.0], target_ratio: 0.85}
   savers: {hold_rear_wall: true, drop_bodies: true, absorbing_boundary: true, margin: "20 mm"}
-# add step_levels: 3 to run: for block time steps (about 1.4x (single wall) and 1.9x
-# (Whipple) faster on two cores; docs/physics.md, "Block time steps", docs/impact.md)
+# Impact scenarios take three block time-step levels unless run.step_levels says
+# otherwise (step_levels: 1 is the global step; docs/physics.md, docs/impact.md).
 run: {t_end: "40 us", output_every: "2 us"}
 output: {dir: whipple}

@@ -101,6 +101,12 @@ def run(sim: Simulation, out_dir: str | Path | None = None, *, progress: bool = 
                                             "step_ticks": ("1", "block time steps: the "
                                                            "particle's next step in units of "
                                                            "dt (run.step_levels)"),
+                                            "open_kick_v": ("m/s", "block time steps: the "
+                                                            "opening kick of the next step "
+                                                            "(sph.pair_kicks)"),
+                                            "open_kick_e": ("J/kg", "block time steps: the "
+                                                            "opening kick of e of the next "
+                                                            "step (sph.pair_kicks)"),
                                             **{k: v for stage in sim.stages
                                                for k, v in stage.extra_meta.items()}})
     written: list[Path] = []

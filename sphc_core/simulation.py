@@ -798,7 +798,7 @@ class Simulation:
                 nl if due is None else rows_subset(nl, due), xe, ve, src, e_pred, x_pred, dt,
                 v_drift, hoop_rates=self._hoop_rates(hoop_sums), due=due, halo=self.halo,
                 force_nl=forces, pair_rates=pairs))
-            if kept is not None:  # in mid-step: they kick with the rates they began with
+            if kept is not None:  # in mid-step: the rates of their step's start predict them
                 idle = ~due
                 for r, old in kept.items():
                     copy_rows(_by_row(self._array(r)), _by_row(old), idle)

@@ -39,10 +39,9 @@ def one_thread():
 
 
 def with_levels(levels: int) -> str:
-    """The deck, with block time steps if ``levels`` > 1."""
-    if levels == 1:
-        return DECK
-    return DECK.replace("    output:", f'    run: {{t_end: "1.6 us", step_levels: {levels}}}\n    output:')
+    """The deck with ``levels`` block time-step levels (1: the global step; the scenario's
+    t_end)."""
+    return DECK.replace("    output:", f"    run: {{step_levels: {levels}}}\n    output:")
 
 
 def run_with(spec: SaverSpec | None, levels: int = 1):

@@ -75,6 +75,25 @@ def test_impact_scenarios_cap_the_growth_of_h_unless_the_deck_says_otherwise(sph
     assert deck.sph.h_growth_limit == expected
 
 
+@pytest.mark.parametrize("extra, levels", [
+    ("", 3),                                                   # the impact default
+    ("run: {step_levels: 1}\n", 1),                            # the global step, asked for
+    ("run: {step_levels: 4}\n", 4),
+    ("run: {dt_fixed: '1 ns'}\n", 1),                          # what block steps refuse:
+    ("viscosity: {name: monaghan, switch: balsara}\n", 1),     # the default steps aside
+    ("solid: {formulation: vsp}\n", 1)])
+def test_impact_scenarios_take_block_time_steps_unless_the_deck_cannot(extra, levels):
+    """Three block time-step levels by default (the study-resolution searches give the
+    global step's limits with them: docs/impact.md, session 12); a deck that sets
+    run.step_levels, or uses what block steps refuse, gets what it asks for, and a run
+    block without t_end still gets the scenario's end time."""
+    deck = load(SINGLE + extra)
+    assert deck.run.step_levels == levels
+    assert deck.run.t_end == pytest.approx(load(SINGLE).run.t_end)
+    if "switch" not in extra:  # (the switch needs a material with strength)
+        Simulation.from_deck(deck)  # and it runs as set up: no refusal
+
+
 def test_single_wall_particles_are_rings_at_positive_radius_with_the_right_mass():
     sim = Simulation.from_deck(load(SINGLE))
     st = sim.state

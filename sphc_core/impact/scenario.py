@@ -51,6 +51,11 @@ GAP_SPACINGS = 3.0
 PROJECTILE_BODY = "projectile"
 #: ``sph.h_growth_limit`` of an impact scenario unless the deck sets it (null: no cap)
 IMPACT_H_GROWTH_LIMIT = 0.1
+#: ``run.step_levels`` of an impact scenario unless the deck sets it or cannot use block
+#: time steps (``run.dt_fixed``, ``solid.formulation: vsp``, a viscosity switch): the
+#: study-resolution searches give the global step's limits with them (docs/impact.md,
+#: session 12)
+IMPACT_STEP_LEVELS = 3
 
 
 class ScenarioWarning(UserWarning):
@@ -472,12 +477,47 @@ def expand_scenario(data: dict, locator: Locator) -> dict:
         bodies.append({"name": w.name, "material": _material_key(w.material, materials),
                        "shape": _wall_shape(w, geometry), "spacing": _m(w.spacing)})
     out["bodies"] = bodies
-    if "run" not in out:
-        out["run"] = {"t_end": f"{layout.t_end:.17g} s",
-                      "output_every": f"{layout.t_end / 10:.17g} s"}
+    run = out.setdefault("run", {})
+    if isinstance(run, dict):  # (anything else is reported by the deck's validation)
+        if "t_end" not in run:
+            run["t_end"] = f"{layout.t_end:.17g} s"
+            if "output_every" not in run and "output_steps" not in run:
+                run["output_every"] = f"{layout.t_end / 10:.17g} s"
+        _default_block_steps(out, run)
     if not out.get("title"):
         out["title"] = describe(layout)
     return out
+
+
+def _block_steps_fit(data: dict) -> bool:
+    """Whether the (expanded) deck data can run with block time steps: no ``run.dt_fixed``,
+    no virtual stress points, no viscosity with a per-particle switch (what
+    ``Simulation`` refuses with block steps). Unreadable entries count as unfit: the deck's
+    validation reports them."""
+    from .. import registry
+
+    if data["run"].get("dt_fixed") is not None:
+        return False
+    solid = data.get("solid") or {}
+    if not isinstance(solid, dict) or solid.get("formulation", "tensor") != "tensor":
+        return False
+    visc = data.get("viscosity", "monaghan")
+    spec = {"name": visc} if isinstance(visc, str) else visc
+    if not isinstance(spec, dict) or not isinstance(spec.get("name"), str):
+        return False
+    try:
+        model = registry.create("viscosity", spec["name"],
+                                {k: v for k, v in spec.items() if k != "name"})
+    except Exception:  # noqa: BLE001 - reported, with its YAML path, by the deck validation
+        return False
+    return not model.uses_particle_factor
+
+
+def _default_block_steps(data: dict, run: dict) -> None:
+    """Impact scenarios step with ``IMPACT_STEP_LEVELS`` block time-step levels unless the
+    deck sets ``run.step_levels`` or cannot use them."""
+    if "step_levels" not in run and _block_steps_fit(data):
+        run["step_levels"] = IMPACT_STEP_LEVELS
 
 
 def describe(layout: Layout) -> str:
