@@ -84,8 +84,10 @@ def test_a_run_stopped_by_the_savers_says_so(tmp_path, one_thread):
     # bug: with --t-end too short for the projectile to reach the (held) wall, the savers
     # dropped it, nothing was left active, and the run stopped a few steps early with
     # "held" and no reason given
+    # (the global step: the savers look for bodies to drop every 10 steps, and 10 common
+    # steps of the impact default's three levels end after this t_end)
     deck = tmp_path / "tiny.yaml"
-    deck.write_text(TINY_IMPACT_DECK)
+    deck.write_text(TINY_IMPACT_DECK.replace("run: {", "run: {step_levels: 1, "))
     out = tmp_path / "out"
     result = CliRunner().invoke(main, ["run", str(deck), "--t-end", "0.05 us", "--out", str(out),
                                        "--no-progress", "--no-pictures"])

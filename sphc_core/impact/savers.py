@@ -47,8 +47,7 @@ from .failure import DEFAULT_SUPPORT, TargetWall, _components
 from .scenario import SaverSpec
 
 SAVERS_FILE = "savers.json"
-#: shortest steps between checks for pieces to drop (block time steps: a common step is
-#: 2^(levels - 1) of them)
+#: steps between checks for pieces to drop
 DROP_CHECK_STEPS = 10
 
 
@@ -71,13 +70,12 @@ class Savers:
     run) when every particle is parked: nothing can change any more."""
 
     def __init__(self, sim, spec: SaverSpec, wall: TargetWall | None = None, *,
-                 support: float | None = None, drop_check_steps: int | None = None):
+                 support: float | None = None, drop_check_steps: int = DROP_CHECK_STEPS):
         self.spec = spec
         self.wall = wall or TargetWall.from_deck(sim.deck)
         self.support = support or getattr(sim.models.kernel, "support", DEFAULT_SUPPORT)
         self.t_end = sim.deck.run.t_end
-        self.drop_check_steps = (drop_check_steps if drop_check_steps is not None
-                                 else max(1, DROP_CHECK_STEPS // getattr(sim, "substeps", 1)))
+        self.drop_check_steps = drop_check_steps
         st = sim.state
         self.log = SaverLog(absorbed_momentum=[0.0] * st.dim)
         self.in_wall = st.body == self.wall.body
