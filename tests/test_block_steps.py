@@ -11,7 +11,7 @@ from hypothesis import strategies as st_
 
 from sphc_core.errors import ConfigError
 from sphc_core.exact import l1_error, locate_shock
-from sphc_core.neighbours import find_neighbours, rows_subset
+from sphc_core.neighbours import find_neighbours, force_lists, rows_and_neighbours, rows_subset
 from sphc_core.simulation import Simulation
 from sphc_core.sph import limit_step_ratio
 
@@ -161,6 +161,29 @@ def test_rows_subset_keeps_exactly_the_chosen_rows(case, seed):
         got = sub.indices[sub.offsets[i]:sub.offsets[i + 1]]
         want = nl.indices[nl.offsets[i]:nl.offsets[i + 1]] if keep[i] else []
         np.testing.assert_array_equal(got, want)
+
+
+@settings(FAST, max_examples=40)
+@given(particle_sets(max_n=120), st_.integers(0, 2**32 - 1))
+def test_force_lists_hold_every_pair_with_a_due_particle_once_from_each_side(case, seed):
+    """The force loops' lists of a substep (``neighbours.force_lists``) against brute force:
+    a due row keeps its whole list, a halo row in mid-step only its due neighbours, every
+    other row is empty; so every pair with a due particle is in the lists from both sides
+    (what ``sph.pair_kicks`` needs to kick both)."""
+    x, h, support, active, _ = case
+    nl = find_neighbours(x, h, support, active)
+    n = x.shape[0]
+    due = np.random.default_rng(seed).random(n) < 0.3
+    halo = rows_and_neighbours(nl, due, None)
+    forces = force_lists(nl, due, halo, None)
+    for i in range(n):
+        got = forces.indices[forces.offsets[i]:forces.offsets[i + 1]]
+        mine = nl.indices[nl.offsets[i]:nl.offsets[i + 1]]
+        want = mine if due[i] else (mine[due[mine]] if halo[i] else mine[:0])
+        np.testing.assert_array_equal(got, want)
+    pairs = {(i, int(j)) for i in range(n)
+             for j in forces.indices[forces.offsets[i]:forces.offsets[i + 1]]}
+    assert all((j, i) in pairs for i, j in pairs)
 
 
 @settings(FAST, max_examples=40)
