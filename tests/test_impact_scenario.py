@@ -94,6 +94,17 @@ def test_impact_scenarios_take_block_time_steps_unless_the_deck_cannot(extra, le
         Simulation.from_deck(deck)  # and it runs as set up: no refusal
 
 
+def test_an_end_time_before_the_projectile_reaches_the_last_wall_is_warned_about():
+    """examples/whipple.yaml ends at 40 us: at 7 km/s the projectile needs 17 us to the rear
+    wall, at 3 km/s 40.7 us, so a search at 3 km/s with it only ever finds 'held'."""
+    slow = WHIPPLE.replace('velocity: "7 km/s"', 'velocity: "3 km/s"') + 'run: {t_end: "40 us"}\n'
+    with pytest.warns(ScenarioWarning, match=r"run.t_end = 40 us ends before the projectile "
+                      r"reaches the last wall \(40.7"):
+        load_deck_text(slow, "deck.yaml")
+    load(WHIPPLE + 'run: {t_end: "40 us"}\n')  # 7 km/s: no warning (load makes it an error)
+    load(WHIPPLE.replace('velocity: "7 km/s"', 'velocity: "3 km/s"'))  # the scenario's t_end
+
+
 def test_single_wall_particles_are_rings_at_positive_radius_with_the_right_mass():
     sim = Simulation.from_deck(load(SINGLE))
     st = sim.state

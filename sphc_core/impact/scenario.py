@@ -484,9 +484,28 @@ def expand_scenario(data: dict, locator: Locator) -> dict:
             if "output_every" not in run and "output_steps" not in run:
                 run["output_every"] = f"{layout.t_end / 10:.17g} s"
         _default_block_steps(out, run)
+        _warn_if_over_before_the_last_wall(run.get("t_end"), layout, locator)
     if not out.get("title"):
         out["title"] = describe(layout)
     return out
+
+
+def _warn_if_over_before_the_last_wall(t_end: Any, layout: Layout, locator: Locator) -> None:
+    """A ScenarioWarning when ``run.t_end`` ends before the projectile, flying on
+    undisturbed, would reach the last wall: then nothing can fail it and the verdict is
+    ``held`` by default (e.g. a deck's fixed end time at a lower speed in a search)."""
+    try:
+        end = to_si(t_end, "time")
+    except (UnitError, TypeError, ValueError):
+        return  # reported by the deck's validation
+    p = layout.projectile
+    flight = (p.center[1] - 0.5 * p.diameter - layout.walls[-1].front) / max(-p.velocity[1], 1e-300)
+    if end < flight:
+        warnings.warn(f"{locator.file}: run.t_end = {end * 1e6:.4g} us ends before the projectile "
+                      f"reaches the last wall ({flight * 1e6:.4g} us at "
+                      f"{p.speed / 1e3:.4g} km/s, flying undisturbed): nothing can fail it; "
+                      f"remove run.t_end for the scenario's (1.5 x that + 10 us)",
+                      ScenarioWarning, stacklevel=4)
 
 
 def _block_steps_fit(data: dict) -> bool:
