@@ -780,7 +780,7 @@ class Simulation:
             else:
                 # from the last step's end (v_half also carries its pairs' kicks in mid-step,
                 # the opening halves of the pairs' current steps among them)
-                since = (elapsed if due is not None else ticks) * delta
+                since = elapsed * delta
                 v_pred = st.v + _rows(since, st.a) * st.a
                 e_pred = st.e + since * st.dedt
             x_pred = {name: x_half[name] + _rows(tau, st.extra[rate]) * st.extra[rate]
