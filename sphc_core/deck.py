@@ -188,6 +188,13 @@ class SPHOptions(DeckModel):
                     "(drho/dt)/rho with the continuity rate at fixed h, smooth in time (the "
                     "summed density jumps when h does, which at a strong density contrast "
                     "breaks the leapfrog's energy balance: docs/physics.md)")
+    h_density_band: Dimensionless = Field(
+        1.5, gt=1.0, le=10.0,
+        description="with h_evolution 'continuity': h stays within this factor of the "
+                    "density's h_factor (m/rho)^(1/d). The continuity rate alone has no "
+                    "feedback from the neighbour count: a particle leaving a spray follows "
+                    "its receding neighbour, h grew 1000-fold in a Whipple debris cloud and "
+                    "its list took in the whole rear wall (docs/impact.md, session 14)")
     cfl: Dimensionless = Field(0.3, gt=0.0, le=1.0, description="Courant number")
     cfl_length: Literal["h", "pair"] = Field(
         "h", description="the length in the Courant condition dt = cfl L / signal: 'h', each "

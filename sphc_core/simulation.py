@@ -934,7 +934,8 @@ class Simulation:
         h_factor (m / rho)^(1/d) would turn into a 1.78-fold (2-D) longer h every step,
         without end (a lone vapour particle reached h ~ 1e78 m, rho ~ 1e-162). With
         ``continuity``, h <- h exp(tau d(ln h)/dt), the rate of this step's closing
-        evaluation (``_continuity_h_rate``)."""
+        evaluation (``_continuity_h_rate``), kept within ``sph.h_density_band`` of the
+        density's h: the rate alone has no feedback from the neighbour count."""
         st = self.state
         growth = self.deck.sph.h_growth_limit
         floor = st.extra.get("h_floor")
@@ -943,11 +944,11 @@ class Simulation:
             st.m[rows] / (2.0 * np.pi * st.x[rows, 0]) if self.cylindrical else st.m[rows])
         h_old = st.h[sel].copy()
         h = np.empty(h_old.size)
+        smoothing_length_from_density(mu, st.rho[sel], self.deck.sph.h_factor, st.dim,
+                                      h.size, h)
         if tau is not None and self.deck.sph.h_evolution == "continuity":
-            h[:] = h_old * np.exp(tau * self._h_rate[sel])
-        else:
-            smoothing_length_from_density(mu, st.rho[sel], self.deck.sph.h_factor, st.dim,
-                                          h.size, h)
+            band = self.deck.sph.h_density_band
+            np.clip(h_old * np.exp(tau * self._h_rate[sel]), h / band, h * band, out=h)
         if growth is not None:
             np.minimum(h, (1.0 + growth) * h_old, out=h)
         if floor is not None:

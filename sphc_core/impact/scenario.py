@@ -51,6 +51,10 @@ GAP_SPACINGS = 3.0
 PROJECTILE_BODY = "projectile"
 #: ``sph.h_growth_limit`` of an impact scenario unless the deck sets it (null: no cap)
 IMPACT_H_GROWTH_LIMIT = 0.1
+#: ``sph.h_evolution`` of an impact scenario unless the deck sets it: h from the summed
+#: density flickers where vapour meets a wall and the leapfrog then gains energy (+16 % in
+#: the 10 km/s Whipple run); the continuity rate is smooth (docs/impact.md, sessions 13-14)
+IMPACT_H_EVOLUTION = "continuity"
 #: ``run.step_levels`` of an impact scenario unless the deck sets it or cannot use block
 #: time steps (``run.dt_fixed``, ``solid.formulation: vsp``, a viscosity switch): the
 #: study-resolution searches give the global step's limits with them (docs/impact.md,
@@ -463,6 +467,7 @@ def expand_scenario(data: dict, locator: Locator) -> dict:
         # density term and its h jumps 1.78x, forcing a tree search; the 4,600-particle
         # single wall gives the same verdicts with the cap (docs/impact.md, session 8).
         out.setdefault("sph", {}).setdefault("h_growth_limit", IMPACT_H_GROWTH_LIMIT)
+        out["sph"].setdefault("h_evolution", IMPACT_H_EVOLUTION)
     materials = out.setdefault("materials", {})
     p = layout.projectile
     projectile = {"name": PROJECTILE_BODY, "material": _material_key(p.material, materials),
