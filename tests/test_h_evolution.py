@@ -57,3 +57,27 @@ def test_h_follows_a_uniform_expansion(geometry):
     assert np.abs(st.h[inner] / (h0[inner] * stretch ** factor) - 1.0).max() < 2e-4
     dens, h0d, inner_d = expanding_block(geometry, "density")
     assert np.abs(dens.state.h[inner_d] / (h0d[inner_d] * stretch) - 1.0).max() < 1e-3
+
+
+@pytest.mark.parametrize("band", [1.5, 10.0])
+def test_a_long_h_in_a_dense_block_is_pulled_into_the_density_band(band):
+    """A particle whose h is 5 times its neighbours', at rest inside a block at rest: its
+    continuity rate is zero, so the rate alone would keep the long h and the list of ~450
+    neighbours that comes with it (a Whipple debris particle whose h had followed a
+    receding neighbour 1000-fold reached the rear wall so). ``sph.h_density_band`` keeps
+    h within that factor of h_factor (m / rho)^(1/d), which the summed density sets."""
+    sim = Simulation.from_deck(gas_block_deck(
+        f"sph: {{h_evolution: continuity, h_density_band: {band}}}",
+        't_end: "1 s", dt_fixed: "1e-4 s"', spacing=0.02, pressure="1e-9 Pa"))
+    st = sim.state
+    centre = int(np.argmin(((st.x - 0.5) ** 2).sum(axis=1)))
+    h_block = st.h[centre]
+    st.h[centre] *= 5.0
+    sim.refresh()
+    sim.step()
+    h_rho = 1.2 * np.sqrt(st.m[centre] / st.rho[centre])   # from the long-h density sum
+    if band == 10.0:   # inside the band: the rate alone decides, and it is zero
+        assert st.h[centre] == pytest.approx(5.0 * h_block, rel=1e-9)
+    else:
+        assert st.h[centre] == pytest.approx(band * h_rho, rel=1e-12)
+        assert st.h[centre] < 1.6 * h_block

@@ -75,6 +75,16 @@ def test_impact_scenarios_cap_the_growth_of_h_unless_the_deck_says_otherwise(sph
     assert deck.sph.h_growth_limit == expected
 
 
+@pytest.mark.parametrize("sph, expected", [
+    ("", "continuity"), ("sph: {h_evolution: density}\n", "density"),
+    ("sph: {h_growth_limit: 0.2}\n", "continuity")])
+def test_impact_scenarios_move_h_with_the_continuity_rate_unless_the_deck_says_otherwise(
+        sph, expected):
+    deck = load(SINGLE + sph)
+    assert deck.sph.h_evolution == expected
+    assert deck.sph.h_density_band == 1.5
+
+
 @pytest.mark.parametrize("extra, levels", [
     ("", 3),                                                   # the impact default
     ("run: {step_levels: 1}\n", 1),                            # the global step, asked for
