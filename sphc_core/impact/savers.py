@@ -33,6 +33,7 @@ a restart with a later t_end keeps dropped pieces parked.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -41,6 +42,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..interfaces import Phase
+from ..jit import njit
 from ..neighbours import find_neighbours
 from ..yamlio import atomic_write_text
 from .failure import DEFAULT_SUPPORT, TargetWall, _components
@@ -63,6 +65,25 @@ class SaverLog:
     absorbed_mass: float = 0.0
     absorbed_momentum: list[float] = field(default_factory=list)
     stopped: str = ""
+
+
+@njit
+def held_back(x, h, leaving, staying, half_support, out):
+    """out[i] = False for each leaving particle i that a staying one j still reaches,
+    |x_i - x_j| < half_support (h_i + h_j). All pairs: a few leaving particles against
+    the staying ones cost microseconds, where a tree of the staying ones cost 2 ms a step
+    (a vapour particle with a long h put the whole run inside the search box)."""
+    dim = x.shape[1]
+    for a in range(leaving.size):
+        i = leaving[a]
+        for b in range(staying.size):
+            j = staying[b]
+            d2 = 0.0
+            for c in range(dim):
+                d2 += (x[j, c] - x[i, c]) ** 2
+            if math.sqrt(d2) < half_support * (h[i] + h[j]):
+                out[i] = False
+                break
 
 
 class Savers:
@@ -233,24 +254,8 @@ class Savers:
         out &= leaving
         stay = st.active & ~out
         if out.any() and stay.any():
-            # only the staying particles within a reach of the leaving ones' bounding box
-            # can hold one back (the tree of all of them cost 2 ms a step)
-            idx_out = np.flatnonzero(out)
-            reach = 0.5 * self.support * (float(st.h[idx_out].max()) + float(st.h[stay].max()))
-            box = np.all((st.x >= st.x[idx_out].min(axis=0) - reach)
-                         & (st.x <= st.x[idx_out].max(axis=0) + reach), axis=1)
-            idx_stay = np.flatnonzero(stay & box)
-            if idx_stay.size:
-                h_max = float(st.h[idx_stay].max())
-                tree = cKDTree(st.x[idx_stay])
-                near = tree.query_ball_point(st.x[idx_out], 0.5 * self.support
-                                             * (st.h[idx_out] + h_max))
-                for i, found in zip(idx_out, near):
-                    if found:
-                        cand = idx_stay[found]
-                        d = np.sqrt(((st.x[cand] - st.x[i]) ** 2).sum(axis=1))
-                        if np.any(d < 0.5 * self.support * (st.h[i] + st.h[cand])):
-                            out[i] = False
+            held_back(st.x, st.h, np.flatnonzero(out), np.flatnonzero(stay),
+                      0.5 * self.support, out)
         if not out.any():
             return
         self._park(st, out)
