@@ -19,12 +19,13 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 def extend_to_ghosts(arr: np.ndarray, src: np.ndarray | None) -> np.ndarray:
     """``arr[src]`` for a per-particle array (n, ...) and the source index of an extended
     set (the real particles 0..n-1 in order, then each ghost's source; None: no ghosts).
-    Copies the real rows whole and gathers only the ghosts' (NumPy's row gather of a
-    (n, 2) array costs ten times the copy)."""
+    Copies the real rows whole and gathers only the ghosts', with ``take``: NumPy's
+    fancy-index row gather of an (n, 2) array costs ten times the copy, and 1.5-4 times
+    ``take`` (1,000-3,000 ghosts of 5,269 rows)."""
     if src is None:
         return arr
     n = arr.shape[0]
-    return np.concatenate((arr, arr[src[n:]]))
+    return np.concatenate((arr, arr.take(src[n:], axis=0)))
 
 
 @dataclass(frozen=True)
