@@ -46,3 +46,39 @@ def test_small_slow_sphere_leaves_the_plate_intact(runner):
     assert not result.error, result.error
     assert result.verdict in ("held", "incipient_spall")
     assert not result.failed
+
+
+def test_coarse_single_wall_search_at_7_km_s_lies_inside_the_equations_envelope(tmp_path):
+    """Issue 7 acceptance 3, coarse: the ballistic-limit search at 7 km/s on the study's
+    plate at 16 particles across (``examples/single_wall_950.yaml``, the impact defaults)
+    converges inside the envelope of the five single-wall equations at that speed
+    (0.0402-0.0770 cm with the study's materials). Session 14 measured 0.0581 cm in 6
+    runs (docs/impact.md); the study-resolution deck gives 0.0475 cm (13.5 min, not
+    here)."""
+    import json
+    from pathlib import Path
+
+    import numba
+    from click.testing import CliRunner
+
+    from sphc_core.cli import main
+    from sphc_models.penetration import presets
+    from sphc_models.penetration.single_wall import SINGLE_WALL_EQUATIONS
+
+    deck = Path(__file__).resolve().parents[1] / "examples" / "single_wall_950.yaml"
+    before = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        result = CliRunner().invoke(main, [
+            "ballistic-limit", str(deck), "--velocities", "7 km/s", "--workers", "1",
+            "--out", str(tmp_path), "--no-progress", "--no-plot"])
+    finally:
+        numba.set_num_threads(before)
+    assert result.exit_code == 0, result.output
+    row = json.loads((tmp_path / "ballistic_limit.json").read_text())["rows_si"][0]
+    assert row["status"] == "converged" and row["consistent"]
+    p = presets.get_preset("study")
+    limits = [eq.critical_diameter(7e3, p.single_wall.thickness, p.single_wall_projectile,
+                                   p.single_wall.wall) for eq in SINGLE_WALL_EQUATIONS.values()]
+    assert len(limits) == 5
+    assert min(limits) < row["d_crit"] < max(limits)
