@@ -4,9 +4,11 @@ rear-wall loading (momentum and kinetic energy taken up by the rear wall) as wit
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hs
 
 from sphc_core.impact.failure import FailureMonitor
-from sphc_core.impact.savers import Savers
+from sphc_core.impact.savers import Savers, held_back
 from sphc_core.impact.scenario import SaverSpec
 from sphc_core.runner import run
 from sphc_core.simulation import Simulation
@@ -151,3 +153,24 @@ def test_savers_attached_after_a_restart_adopt_the_held_wall(one_thread):
     sim.step()
     again(sim)
     np.testing.assert_array_equal(sim.state.h[held], h0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=hs.integers(0, 2**31 - 1), dim=hs.sampled_from([2, 3]),
+       n_out=hs.integers(1, 12), n_stay=hs.integers(1, 60))
+def test_held_back_keeps_exactly_the_leaving_particles_a_staying_one_reaches(
+        seed, dim, n_out, n_stay):
+    """The absorbing boundary holds a leaving particle i back while any staying j is within
+    the kernel's reach of the pair, |x_i - x_j| < (support / 2)(h_i + h_j): the numba loop
+    against every pair's distance, h spread over two decades (long-h vapour among them)."""
+    rng = np.random.default_rng(seed)
+    n = n_out + n_stay
+    x = rng.uniform(0.0, 1.0, (n, dim))
+    h = 10.0 ** rng.uniform(-2.0, 0.0, n)
+    leaving, staying = np.arange(n_out), np.arange(n_out, n)
+    out = np.ones(n, dtype=bool)
+    held_back(x, h, leaving, staying, 1.0, out)
+    d = np.sqrt(((x[leaving, None, :] - x[None, staying, :]) ** 2).sum(axis=2))
+    reached = (d < 1.0 * (h[leaving, None] + h[None, staying])).any(axis=1)
+    assert np.array_equal(out[leaving], ~reached)
+    assert out[staying].all()
