@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 
-from .jit import DIM_CONSTANTS, njit, njit_parallel, prange
+from .jit import DIM_CONSTANTS, njit, njit_inline, njit_parallel, prange
 from .specialize import specialize
 
 # Plugin functions the loop templates call; bound per run by ``specialize`` (None here).
@@ -28,6 +28,18 @@ def pair_separation(x, i, j, dim):
     dy = x[i, 1] - x[j, 1] if dim > 1 else 0.0
     dz = x[i, 2] - x[j, 2] if dim > 2 else 0.0
     return dx, dy, dz, dx * dx + dy * dy + dz * dz
+
+
+@njit_inline
+def pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim):
+    """(v_i - v_j) . (x_i - x_j) for particle i's velocity components (unused ones zero)
+    and the separation of ``pair_separation``: negative while the pair closes."""
+    vr = (vxi - v[j, 0]) * dx
+    if dim > 1:
+        vr += (vyi - v[j, 1]) * dy
+    if dim > 2:
+        vr += (vzi - v[j, 2]) * dz
+    return vr
 
 
 def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, rho_out):
@@ -61,11 +73,7 @@ def continuity_rate(x, v, m, h, rho_corr, offsets, nbrs, n_real, out):
             dx, dy, dz, r2 = pair_separation(x, i, j, dim)
             if r2 == 0.0:
                 continue
-            vr = (vxi - v[j, 0]) * dx
-            if dim > 1:
-                vr += (vyi - v[j, 1]) * dy
-            if dim > 2:
-                vr += (vzi - v[j, 2]) * dz
+            vr = pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim)
             r = math.sqrt(r2)
             s += m[j] * kernel_dwdr(r, 0.5 * (h[i] + h[j]), dim) / r * vr
         out[i] = rho_corr[i] * s
@@ -100,11 +108,7 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_ou
                 if store:
                     pair_out[k, :] = 0.0
                 continue  # coincident particles exert no central force
-            vr = (vxi - v[j, 0]) * dx
-            if dim > 1:
-                vr += (vyi - v[j, 1]) * dy
-            if dim > 2:
-                vr += (vzi - v[j, 2]) * dz
+            vr = pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim)
             r = math.sqrt(r2)
             hij = 0.5 * (h[i] + h[j])
             dw_r = kernel_dwdr(r, hij, dim) / r  # grad_i W_ij = dw_r * (x_i - x_j)
