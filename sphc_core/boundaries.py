@@ -132,7 +132,7 @@ def plan_ghosts(boundaries, x: np.ndarray, half_reach) -> GhostPlan:
 
 def _image_positions(cx, parents, ax: int, kind: str, value: float) -> np.ndarray:
     """Positions of the images of rows ``parents``: shifted by a period, or mirrored."""
-    gx = cx[parents].copy()
+    gx = cx.take(parents, axis=0)  # a copy; 1.5-4 times faster than cx[parents] for rows
     if kind == "shift":
         gx[:, ax] += value
     else:
@@ -143,7 +143,7 @@ def _image_positions(cx, parents, ax: int, kind: str, value: float) -> np.ndarra
 def _image_vectors(cv, parents, ax: int, kind: str) -> np.ndarray:
     """Vectors (velocities, flips) of the images: the normal component reversed across a
     mirror."""
-    gv = cv[parents].copy()
+    gv = cv.take(parents, axis=0)
     if kind == "mirror":
         gv[:, ax] = -gv[:, ax]
     return gv

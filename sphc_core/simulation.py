@@ -37,6 +37,7 @@ from .sph import (
     pair_length,
     ring_loop,
     smoothing_length_from_density,
+    sums_and_rate_loop,
     sums_loop,
 )
 from .stages import EvalContext, Stage
@@ -342,7 +343,7 @@ class Simulation:
         pairs = self._pair_scratch(nl) if self.substeps > 1 else None
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
                                                  hoop_rates=self._hoop_rates(hoop_sums, 2),
-                                                 pair_rates=pairs))
+                                                 pair_rates=pairs, memo=self._memo))
         st.dt = self.deck.run.dt_fixed or self.deck.run.dt_initial or self._stable_dt(prev=math.inf)
         if self.substeps > 1:
             self._plan_levels()
@@ -358,7 +359,7 @@ class Simulation:
         pairs = self._pair_scratch(nl) if self.substeps > 1 else None
         self._evaluate_after_density(EvalContext(nl, xe, ve, src, st.e, self._current_extras(),
                                                  hoop_rates=self._hoop_rates(hoop_sums, 2),
-                                                 pair_rates=pairs))
+                                                 pair_rates=pairs, memo=self._memo))
         st.dt = self.deck.run.dt_fixed or self._stable_dt(prev=math.inf)
         if self.substeps > 1:
             self._plan_levels()
@@ -414,13 +415,23 @@ class Simulation:
         return (self._ext(st.m / (2.0 * np.pi * r), src), self._ext(st.m / (2.0 * np.pi), src),
                 1.0 / r)
 
-    def ring_sums(self, nl, xe, src, *weights) -> np.ndarray:
-        """(n, k): the kernel sums sum_j w_j W_ij of k per-particle weights, one pass."""
+    def ring_sums(self, nl, xe, src, *weights, rate=None) -> np.ndarray:
+        """(n, k): the kernel sums sum_j w_j W_ij of k per-particle weights, one pass. With
+        ``rate`` = (velocity extended to the ghosts, bool rows), the same pass also gives
+        those rows' continuity rate with the masses of the first weight
+        (``sph.kernel_sums_and_rate``), kept in this evaluation's memo as "rho_dot"."""
         st = self.state
         w = self._ext(np.stack(weights, axis=1), src)
         out = np.zeros((st.n, len(weights)))
-        sums_loop(self.models.kernel, st.dim)(xe, w, self._ext(st.h, src), nl.offsets,
-                                              nl.indices, st.n, out)
+        if rate is None:
+            sums_loop(self.models.kernel, st.dim)(xe, w, self._memo["h"], nl.offsets,
+                                                  nl.indices, st.n, out)
+            return out
+        rho_dot = np.empty(st.n)
+        sums_and_rate_loop(self.models.kernel, st.dim)(
+            xe, rate[0], w, self._memo["h"], st.rho_corr, rate[1], nl.offsets, nl.indices,
+            st.n, out, rho_dot)
+        self._memo["rho_dot"] = rho_dot
         return out
 
     def _neighbours(self, x, v, h, due=None):
@@ -452,6 +463,8 @@ class Simulation:
             search.rebuild(xe, extend_to_ghosts(hs, src), active, x, h, hs, st.active)
         self.halo = None if due is None else rows_and_neighbours(search.candidates, due, src)
         nl = search.lists(xe, he, rows=st.n, keep=self.halo)
+        # this evaluation's ghost extensions of what stays fixed in it (EvalContext.once)
+        self._memo = {"h": he}
         self._last_lists = (nl, src)  # for cfl_length and the step levels (all rows at the end)
         return nl, xe, ve, src
 
@@ -467,11 +480,13 @@ class Simulation:
         out[arr.shape[0]:] *= self.ghost_plan.flip
         return out
 
-    def _density(self, nl, xe, src, *velocities) -> np.ndarray | None:
+    def _density(self, nl, xe, src, *velocities, rate_rows=None) -> np.ndarray | None:
         """Summation density into ``state.rho``. Cylindrical runs: in the same pass, the
         kernel sums (mu_j / r_j) v_jr W_ij the hoop strain rate needs for each velocity
         field (extended to the ghosts), returned as (n, k) for ``_hoop_rates``; the density
-        comes out bit for bit as ``summation_density``'s."""
+        comes out bit for bit as ``summation_density``'s; with ``rate_rows`` (bool (n,)),
+        also those rows' continuity rate at the last velocity, for
+        ``_continuity_h_rate``."""
         st = self.state
         resid = st.extra.get("rho_resid")
         if resid is None:
@@ -479,14 +494,15 @@ class Simulation:
         if not self.cylindrical:
             out = st.rho if self.halo is None else np.empty(st.n)
             density_loop(self.models.kernel, st.dim)(
-                xe, self._ext(self.density_mass(), src), self._ext(st.h, src),
+                xe, self._ext(self.density_mass(), src), self._memo["h"],
                 self._ext(st.rho_corr, src), resid, nl.offsets, nl.indices, st.n, out)
             if self.halo is not None:
                 st.rho[self.halo] = out[self.halo]
             return None
         mu = self.density_mass()
         r = st.x[:, 0]
-        sums = self.ring_sums(nl, xe, src, mu, *(mu * v[: st.n, 0] / r for v in velocities))
+        sums = self.ring_sums(nl, xe, src, mu, *(mu * v[: st.n, 0] / r for v in velocities),
+                              rate=None if rate_rows is None else (velocities[-1], rate_rows))
         rows = slice(None) if self.halo is None else self.halo
         st.rho[rows] = (st.rho_corr * sums[:, 0] + resid)[rows]
         return sums[:, 1:]
@@ -539,7 +555,7 @@ class Simulation:
         else:
             forces = ctx.forces
             hydro_loop(self.models.kernel, visc, st.dim)(
-                xe, ve, self._ext(st.m, src), self._ext(st.h, src), self._ext(st.rho, src),
+                xe, ve, self._ext(st.m, src), ctx.h_e(self), ctx.rho_e(self),
                 self._ext(st.p, src), self._ext(st.cs, src), forces.offsets, forces.indices,
                 st.n, visc.coefficients(), st.a, st.dedt, mu_max, ctx.pair_out)
         inactive = ~st.active
@@ -556,10 +572,10 @@ class Simulation:
         st = self.state
         nl, xe, ve, src = ctx.nl, ctx.xe, ctx.ve, ctx.src
         visc = self.models.viscosity
-        ma, mb, rinv = self.pair_masses(src)
+        ma, mb, rinv = ctx.pair_masses(self)
         forces = ctx.forces
         ring_loop(self.models.kernel, visc)(
-            xe, ve, ma, mb, rinv, self._ext(st.h, src), self._ext(st.rho, src),
+            xe, ve, ma, mb, rinv, ctx.h_e(self), ctx.rho_e(self),
             self._ext(st.rho_corr * st.p, src), self._ext(st.cs, src), forces.offsets,
             forces.indices, st.n, visc.coefficients(), st.a, st.dedt, mu_max, ctx.pair_out)
         # the pair work is done at ve: the hoop rate at ve is its partner
@@ -791,9 +807,13 @@ class Simulation:
                       for name, rate in integrated}
             nl, xe, ve, src = self._neighbours(st.x, v_pred, st.h, due)
             v_drift = self.ext_vector(v_half, src)
-            hoop_sums = self._density(nl, xe, src, v_drift, ve)
+            continuity = self.deck.sph.h_evolution == "continuity"
+            rate_rows = None
+            if continuity:
+                rate_rows = np.ones(st.n, dtype=bool) if due is None else due
+            hoop_sums = self._density(nl, xe, src, v_drift, ve, rate_rows=rate_rows)
             own_lists = nl if due is None else rows_subset(nl, due)  # the due rows' lists
-            if self.deck.sph.h_evolution == "continuity":
+            if continuity:
                 self._h_rate = self._continuity_h_rate(own_lists, xe, ve, src, hoop_sums)
             rates = ["a", "dedt"] + [rate for _, rate in integrated]
             kept = None if due is None else {r: self._array(r).copy() for r in rates}
@@ -804,7 +824,7 @@ class Simulation:
             self._evaluate_after_density(EvalContext(
                 own_lists, xe, ve, src, e_pred, x_pred, dt,
                 v_drift, hoop_rates=self._hoop_rates(hoop_sums), due=due, halo=self.halo,
-                force_nl=forces, pair_rates=pairs))
+                force_nl=forces, pair_rates=pairs, memo=self._memo))
             if kept is not None:  # in mid-step: the rates of their step's start predict them
                 idle = ~due
                 for r, old in kept.items():
@@ -965,10 +985,12 @@ class Simulation:
         mu = m / 2 pi r change too, mu_j by -mu_j v_jr / r_j, in the density (the hoop sums
         of ``_density`` for the velocity ``ve``) and in the particle's own mu."""
         st = self.state
-        rho_dot = np.zeros(st.n)
-        continuity_loop(self.models.kernel, st.dim)(
-            xe, ve, self._ext(self.density_mass(), src), self._ext(st.h, src), st.rho_corr,
-            nl.offsets, nl.indices, st.n, rho_dot)
+        rho_dot = self._memo.get("rho_dot")  # made with the ring density (``ring_sums``)
+        if rho_dot is None:
+            rho_dot = np.zeros(st.n)
+            continuity_loop(self.models.kernel, st.dim)(
+                xe, ve, self._ext(self.density_mass(), src), self._memo["h"], st.rho_corr,
+                nl.offsets, nl.indices, st.n, rho_dot)
         rate = -rho_dot / st.rho
         if hoop_sums is not None:
             rate += st.rho_corr * hoop_sums[:, 1] / st.rho - ve[: st.n, 0] / st.x[:, 0]

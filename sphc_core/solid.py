@@ -958,7 +958,7 @@ class TensorSolidStage(SolidStageBase):
         n, dim, nc = st.n, self.dim, self.nc
         opts = self.opts
         _, dw = sim.models.kernel.functions()
-        ext_rho, ext_h = ctx.ext(st.rho), ctx.ext(st.h)
+        ext_rho, ext_h = ctx.rho_e(sim), ctx.h_e(sim)
         damage = st.extra["damage"]
         dt_of, role = ctx.dt_each(n), ctx.roles(n)
         self._no_tension_if_fractured(st)
@@ -975,7 +975,7 @@ class TensorSolidStage(SolidStageBase):
         # (EvalContext.v_half): S_n+1 = S_n + dt dS/dt stays in step with the configuration
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw,
                    space_dim=DIM_CONSTANTS[dim])(
-            ctx.xe, ctx.v_drift, *sim.pair_masses(ctx.src), ext_rho, ext_h, ctx.nl.offsets,
+            ctx.xe, ctx.v_drift, *ctx.pair_masses(sim), ext_rho, ext_h, ctx.nl.offsets,
             ctx.nl.indices, n, opts.kernel_correction != "none", lg, bm)
         d_out = self._out_of_plane_rate(sim, ctx)
         self._visc_factor = ctx.ext(self._viscosity_factor(sim, lg, d_out))
@@ -1040,7 +1040,7 @@ class TensorSolidStage(SolidStageBase):
         hoop_w = sim.hoop_weights(ctx.src, st.p, s_tt) if cyl else np.zeros(0)
         hoop_sum = np.zeros(st.n if cyl else 0)
         forces = ctx.forces
-        loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
+        loop(ctx.xe, ctx.ve, *ctx.pair_masses(sim), ctx.h_e(sim), ctx.rho_e(sim),
              ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
              forces.offsets, forces.indices, st.n, visc.coefficients(), self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor, hoop_w,

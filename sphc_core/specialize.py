@@ -75,9 +75,16 @@ def specialize(template: Callable, *, parallel: bool = False, **bound) -> Callab
 
     ``template`` is a plain function (its module defines the bound names as ``None``
     placeholders); ``parallel`` compiles its ``prange`` loop for all cores."""
+    # looked up in every evaluation (13 times): the call site's own keyword order is the
+    # fast key, the sorted one names the loop for call sites that order them differently
+    fast = (template, parallel, *bound.items())
+    hit = _COMPILED.get(fast)
+    if hit is not None:
+        return hit
     key = (template, parallel, tuple(sorted((name, id(fn)) for name, fn in bound.items())))
     hit = _COMPILED.get(key)
     if hit is not None:
+        _COMPILED[fast] = hit
         return hit
     names = {name: _import_name(fn) for name, fn in bound.items()}
     body = textwrap.dedent(inspect.getsource(template))
@@ -121,5 +128,5 @@ def specialize(template: Callable, *, parallel: bool = False, **bound) -> Callab
         exec(compile(decorator.format(cache=False) + body, f"<sphc {template.__name__}>",
                      "exec"), mod.__dict__)
     fn = getattr(mod, template.__name__)
-    _COMPILED[key] = fn
+    _COMPILED[key] = _COMPILED[fast] = fn
     return fn

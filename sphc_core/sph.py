@@ -222,6 +222,44 @@ def kernel_sums(x, w, h, offsets, nbrs, n_real, out):
                 out[i, c] += w[j, c] * wk
 
 
+def kernel_sums_and_rate(x, v, w, h, rho_corr, rate_rows, offsets, nbrs, n_real, out,
+                         rate_out):
+    """``kernel_sums`` and, in the same pass, for the rows with ``rate_rows[i]`` (0 for the
+    others) ``continuity_rate`` with the masses w[:, 0] and the velocities ``v``: the
+    cylindrical density with the continuity h (one walk through the lists instead of two).
+    Each sum is accumulated in the separate loops' order, so both come out bit for bit."""
+    dim = space_dim()  # noqa: F821 (bound by specialize)
+    nc = w.shape[1]
+    for i in prange(n_real):
+        w0 = kernel_w(0.0, h[i], dim)
+        for c in range(nc):
+            out[i, c] = w[i, c] * w0
+        rate = rate_rows[i]
+        s = 0.0
+        vxi = v[i, 0]
+        vyi = v[i, 1] if dim > 1 else 0.0
+        vzi = v[i, 2] if dim > 2 else 0.0
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbrs[k]
+            dx, dy, dz, r2 = pair_separation(x, i, j, dim)
+            r = math.sqrt(r2)
+            h_ij = 0.5 * (h[i] + h[j])
+            wk = kernel_w(r, h_ij, dim)
+            for c in range(nc):
+                out[i, c] += w[j, c] * wk
+            if rate and r2 != 0.0:
+                vr = pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim)
+                s += w[j, 0] * kernel_dwdr(r, h_ij, dim) / r * vr
+        rate_out[i] = rho_corr[i] * s if rate else 0.0
+
+
+def sums_and_rate_loop(kernel, dim: int):
+    """``kernel_sums_and_rate`` compiled for this kernel plugin and dimension."""
+    w, dw = kernel.functions()
+    return specialize(kernel_sums_and_rate, parallel=True, kernel_w=w, kernel_dwdr=dw,
+                      space_dim=DIM_CONSTANTS[dim])
+
+
 def sums_loop(kernel, dim: int):
     """``kernel_sums`` compiled for this kernel plugin and dimension."""
     return specialize(kernel_sums, parallel=True, kernel_w=kernel.functions()[0],

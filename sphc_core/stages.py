@@ -73,6 +73,29 @@ class EvalContext:
     #: None: ``nl``, nothing stored
     force_nl: NeighbourList | None = None
     pair_rates: np.ndarray | None = None
+    #: what is made once per evaluation from arrays that do not change while it lasts
+    #: (``once``; the simulation's neighbour search puts the extended h in it)
+    memo: dict = field(default_factory=dict, repr=False)
+
+    def once(self, key: str, make):
+        """``make()`` at the first call with ``key`` in this evaluation, kept for the next."""
+        hit = self.memo.get(key)
+        if hit is None:
+            hit = self.memo[key] = make()
+        return hit
+
+    def h_e(self, sim: Simulation) -> np.ndarray:
+        """h extended to the ghosts (h is fixed within an evaluation)."""
+        return self.once("h", lambda: self.ext(sim.state.h))
+
+    def pair_masses(self, sim: Simulation) -> tuple:
+        """``sim.pair_masses(src)``, made once per evaluation (x is fixed within one)."""
+        return self.once("pair_masses", lambda: sim.pair_masses(self.src))
+
+    def rho_e(self, sim: Simulation) -> np.ndarray:
+        """The summed density extended to the ghosts; fixed once the evaluation's density is
+        done, which is before any stage sees the context."""
+        return self.once("rho", lambda: self.ext(sim.state.rho))
 
     @property
     def forces(self) -> NeighbourList:

@@ -788,7 +788,7 @@ class VSPSolidStage(SolidStageBase):
         bm = np.zeros((n, 3, 3))
         specialize(corrected_velocity_gradient, parallel=True, kernel_dwdr=dw,
                    space_dim=DIM_CONSTANTS[dim])(
-            ctx.xe, ctx.v_drift, *sim.pair_masses(src), ctx.ext(st.rho), ctx.ext(st.h),
+            ctx.xe, ctx.v_drift, *ctx.pair_masses(sim), ctx.rho_e(sim), ctx.h_e(sim),
             nl.offsets, nbrs, n, opts.kernel_correction != "none", lg, bm)
         g = np.zeros(n)
         for sl, model in self.material_ranges(sim):
@@ -817,7 +817,7 @@ class VSPSolidStage(SolidStageBase):
         s_pred = self._s_pred  # only live slots are read
         if s_pred is None or s_pred.shape != new_s.shape:
             s_pred = np.zeros_like(new_s)
-        rho_e, p_e, t_e, ph_e = ctx.ext(st.rho), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
+        rho_e, p_e, t_e, ph_e = ctx.rho_e(sim), ctx.ext(st.p), ctx.ext(st.T), ctx.ext(st.phase)
         for sl, model in self.material_ranges(sim):
             if sl.stop <= sl.start:
                 continue
@@ -846,7 +846,7 @@ class VSPSolidStage(SolidStageBase):
             w_fn, _ = sim.models.kernel.functions()
             specialize(vsp_particle_mean, parallel=True, kernel_w=w_fn,
                        space_dim=DIM_CONSTANTS[dim])(
-                n, ctx.xe, ctx.ext(st.h), nbrs, jslot, new_key, contact, s_pred, s_bar)
+                n, ctx.xe, ctx.h_e(sim), nbrs, jslot, new_key, contact, s_pred, s_bar)
             self._s_tt = -(s_bar[:, 0] + s_bar[:, 1])
         self._rm = extend_tensor(rm, src, sign)
         mode = opts.vsp_shear_correction
@@ -856,7 +856,7 @@ class VSPSolidStage(SolidStageBase):
             kinv = np.zeros((n, nc, nc))
             specialize(vsp_moment_inverse, parallel=True, kernel_dwdr=dw,
                        space_dim=DIM_CONSTANTS[dim])(
-                ctx.xe, ext_m, ctx.ext(st.rho), ctx.ext(st.h), nl.offsets, nbrs, n, iso,
+                ctx.xe, ext_m, ctx.rho_e(sim), ctx.h_e(sim), nl.offsets, nbrs, n, iso,
                 float(np.linalg.det(kiso)), float(np.trace(kiso)), kinv)
             self._kinv = extend_packed_matrix(kinv, src, sign, dim)
         else:
@@ -940,7 +940,7 @@ class VSPSolidStage(SolidStageBase):
         else:
             hoop_w = np.zeros(0)
         hoop_sum = np.zeros(n if self._cyl else 0)
-        loop(ctx.xe, ctx.ve, *sim.pair_masses(ctx.src), ctx.ext(st.h), ctx.ext(st.rho),
+        loop(ctx.xe, ctx.ve, *ctx.pair_masses(sim), ctx.h_e(sim), ctx.rho_e(sim),
              ctx.ext(st.p), ctx.ext(st.cs), self._rm, self._kinv, ctx.nl.offsets,
              ctx.nl.indices, self._slot_of, self._s_pred, x["vsp_damage"], n,
              visc.coefficients(), self._use_as,
