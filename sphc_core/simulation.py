@@ -252,8 +252,11 @@ OVERRUN_TOLERANCE = 0.8
 LONE_DENSITY_MARGIN = 1.0 + 1e-9
 
 #: the candidate neighbour lists reach this many steps of each particle's flight further
-#: (at its speed and the current dt), besides the skin (``sph.neighbour_skin``)
-SEARCH_STEPS_AHEAD = 8
+#: (at its speed and the current dt, the shortest step with block time steps: four of them
+#: make a common step at three levels), besides the skin (``sph.neighbour_skin``). 16
+#: against 8: 38 % fewer searches in the Whipple run (2,361 -> 1,466), lists 15 % longer
+#: to filter, 3.6 s less in all (the lists are the same: only the searches' timing moves)
+SEARCH_STEPS_AHEAD = 16
 
 
 @dataclass
@@ -520,13 +523,16 @@ class Simulation:
 
     def _eos(self, rho, e):
         """p, cs, T and phase from rho and e, material by material (within a block time
-        step only for ``self.halo``)."""
+        step only for ``self.halo``; a material none of whose particles is active keeps
+        its state, as parked particles do)."""
         st = self.state
         for mi, mat in enumerate(self.models.materials):
             sl = self._material_slice(mi)
             if sl.stop <= sl.start:
                 continue
             if self.halo is None:
+                if not st.active[sl].any():
+                    continue  # a parked material (a rear wall on hold) keeps its state
                 mat.eos.evaluate(rho[sl], e[sl], st.p[sl], st.cs[sl], st.T[sl], st.phase[sl])
                 continue
             rows = sl.start + np.flatnonzero(self.halo[sl])

@@ -618,7 +618,7 @@ def _tensor_particle_pass(lo, hi, dt, role, s_old, lg, bm, rho, p, T, phase, eps
                     rm_out[i, a, b] = rtmp[a, b]
 
 
-def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
+def tensor_rates(x, v, ma, mb, rinv, h, rho, pr, cs, vf, pm, rm, offsets, nbrs, n_real, visc_coeffs,
                  use_as, as_exp, q0, hoop_w, a_out, dedt_out, mu_max_out, hoop_out, pair_out):
     """Momentum and energy with pressure, viscosity, deviatoric stress and artificial stress
     (Gray, Monaghan & Swift 2001, Eqs. 2-3 and 11); a template (``kernel_w``,
@@ -626,6 +626,8 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
 
     dv_i/dt = sum_j m_j [P_i + P_j + f^n (R_i + R_j) - (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) I]
               . grad_i W_ij,      P = S B / rho^2,  f = W(r_ij) / W(dp)
+
+    (``pr``: p / rho^2 of each particle, made once rather than for every pair)
     de_i/dt = sum_j m_j [(p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W
               - 1/2 v_ij . (P_i + P_j + f^n (R_i + R_j)) . grad_i W]
 
@@ -650,7 +652,7 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
     hoop = hoop_w.shape[0] > 0
     store = pair_out.shape[0] > 0
     for i in prange(n_real):
-        pr_i = p[i] / (rho[i] * rho[i])
+        pr_i = pr[i]
         hoop_sum = hoop_w[i] * kernel_w(0.0, h[i], dim) if hoop else 0.0
         a0 = 0.0
         a1 = 0.0
@@ -693,7 +695,7 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, p, cs, vf, pm, rm, offsets, nbrs, n
                                               as_exp)
             wi, wj = ring_pair_weights(ma, mb, rinv[i], j)
             pi_w = 0.5 * (wi + wj) * pi_ij
-            iso = (wi * pr_i + wj * p[j] / (rho[j] * rho[j]) + pi_w) * dw_r
+            iso = (wi * pr_i + wj * pr[j] + pi_w) * dw_r
             g0 = dw_r * d0
             g1 = dw_r * d1
             g2 = dw_r * d2
@@ -1041,7 +1043,8 @@ class TensorSolidStage(SolidStageBase):
         hoop_sum = np.zeros(st.n if cyl else 0)
         forces = ctx.forces
         loop(ctx.xe, ctx.ve, *ctx.pair_masses(sim), ctx.h_e(sim), ctx.rho_e(sim),
-             ctx.ext(st.p), ctx.ext(st.cs), self._visc_factor, self._pm, self._rm,
+             ctx.ext(st.p / (st.rho * st.rho)), ctx.ext(st.cs), self._visc_factor, self._pm,
+             self._rm,
              forces.offsets, forces.indices, st.n, visc.coefficients(), self._use_as,
              float(self.opts.artificial_stress_exponent), 1.0 / self.h_factor, hoop_w,
              st.a, st.dedt, mu_max, hoop_sum, ctx.pair_out)
