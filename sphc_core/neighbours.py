@@ -885,7 +885,12 @@ class SkinNeighbourSearch:
         h = np.ascontiguousarray(he, dtype=np.float64)
         parallel = n >= PARALLEL_MIN_PARTICLES
         counts = np.zeros(n, dtype=np.int64)
-        kept = np.empty_like(cand.indices)
+        # scratch for the rows' kept candidates, reused from call to call: a fresh array of
+        # every candidate is megabytes of new pages to fault in at each evaluation
+        kept = self.__dict__.get("_kept")
+        if kept is None or kept.shape[0] < cand.indices.shape[0] or kept.dtype != cand.indices.dtype:
+            kept = self.__dict__["_kept"] = np.empty(cand.indices.shape[0] + cand.indices.shape[0] // 4,
+                                                     dtype=cand.indices.dtype)
         if keep is None:
             keep = np.ones(rows, dtype=np.bool_)
         (_filter_parallel if parallel else _filter_serial)(

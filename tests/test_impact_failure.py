@@ -4,6 +4,8 @@ attached rear layer; cylindrical and 3-D."""
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st_h
 
 from sphc_core.impact.failure import FailureMonitor, TargetWall, Verdict, assess, hole_diameter
 from sphc_core.impact.scenario import FailureSpec
@@ -296,3 +298,24 @@ def test_monitor_does_not_stop_while_a_cracked_rear_layer_moves_off():
     assert mon(FakeSim()) is False
     assert mon.latest.verdict == Verdict.INCIPIENT_SPALL
     assert mon.latest.crack_separation_speed > 0.1
+
+
+@settings(max_examples=150, deadline=None)
+@given(st_h.integers(1, 200), st_h.integers(0, 600), st_h.floats(0.0, 1.0),
+       st_h.integers(0, 2**31 - 1))
+def test_components_label_as_scipy_connected_components(n, links, kept, seed):
+    """The union-find labels every node as scipy's connected_components does (the same
+    numbers: components in the order of their first node), with self-links, repeated
+    links and dropped links in the list."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    from sphc_core.impact.failure import _components
+
+    rng = np.random.default_rng(seed)
+    rows, cols = rng.integers(0, n, links), rng.integers(0, n, links)
+    keep = rng.random(links) < kept
+    graph = coo_matrix((np.ones(int(keep.sum()), dtype=np.int8), (rows[keep], cols[keep])),
+                       shape=(n, n))
+    expected = connected_components(graph, directed=False)[1]
+    assert np.array_equal(_components(n, rows, cols, keep), expected)

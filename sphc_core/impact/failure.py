@@ -47,9 +47,8 @@ from typing import Any
 
 import numpy as np
 from scipy import ndimage
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
+from ..jit import njit
 from ..neighbours import find_neighbours
 from ..yamlio import atomic_write_text
 from .scenario import PROJECTILE_BODY, FailureSpec
@@ -200,9 +199,43 @@ def link_lengths(h: np.ndarray, in_wall: np.ndarray, ok: np.ndarray) -> np.ndarr
 
 
 def _components(n: int, rows, cols, keep) -> np.ndarray:
-    graph = coo_matrix((np.ones(int(keep.sum()), dtype=np.int8), (rows[keep], cols[keep])),
-                       shape=(n, n))
-    return connected_components(graph, directed=False)[1]
+    """Component label (n,) of each node of the undirected graph of the links (rows[k],
+    cols[k]) with ``keep[k]``: 0, 1, ... in the order of each component's first node, as
+    ``scipy.sparse.csgraph.connected_components`` numbers them (a union-find: ten times
+    faster than building the sparse matrix, every few steps of a run)."""
+    out = np.empty(n, dtype=np.int32)
+    _label_components(n, np.asarray(rows, dtype=np.int64), np.asarray(cols, dtype=np.int64),
+                      np.asarray(keep, dtype=np.bool_), out)
+    return out
+
+
+@njit
+def _root(parent, i):
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]  # path halving
+        i = parent[i]
+    return i
+
+
+@njit
+def _label_components(n, rows, cols, keep, out):
+    parent = np.arange(n)
+    for k in range(rows.shape[0]):
+        if keep[k]:
+            a = _root(parent, rows[k])
+            b = _root(parent, cols[k])
+            if a < b:
+                parent[b] = a
+            elif b < a:
+                parent[a] = b
+    label = np.full(n, -1, dtype=np.int64)
+    count = 0
+    for i in range(n):
+        r = _root(parent, i)
+        if label[r] < 0:
+            label[r] = count
+            count += 1
+        out[i] = label[r]
 
 
 def _fragment(idx: np.ndarray, st, body_names: list[str], normal: np.ndarray) -> Fragment:
