@@ -26,7 +26,6 @@ from .interfaces import ArtificialViscosity, EquationOfState, Kernel
 from .jit import threads_for
 from .neighbours import SkinNeighbourSearch, force_lists, rows_and_neighbours, rows_subset
 from .sph import (
-    continuity_loop,
     copy_rows,
     density_loop,
     hydro_loop,
@@ -987,16 +986,17 @@ class Simulation:
     def _continuity_h_rate(self, nl, xe, ve, src, hoop_sums) -> np.ndarray:
         """d(ln h)/dt = (1/d) d ln(mu / rho)/dt (1/s) of the particles with lists in ``nl``
         (0 for the others), from the continuity rate of the density at fixed h,
-        rho_corr sum_j mu_j v_ij . grad W_ij (``sph.continuity_rate``). Rings: their masses
+        rho_corr sum_j mu_j v_ij . grad W_ij (``sph.kernel_sums_and_rate``). Rings: their masses
         mu = m / 2 pi r change too, mu_j by -mu_j v_jr / r_j, in the density (the hoop sums
         of ``_density`` for the velocity ``ve``) and in the particle's own mu."""
         st = self.state
         rho_dot = self._memo.get("rho_dot")  # made with the ring density (``ring_sums``)
-        if rho_dot is None:
-            rho_dot = np.zeros(st.n)
-            continuity_loop(self.models.kernel, st.dim)(
-                xe, ve, self._ext(self.density_mass(), src), self._memo["h"], st.rho_corr,
-                nl.offsets, nl.indices, st.n, rho_dot)
+        if rho_dot is None:  # planar and 3-D runs: the same loop, its kernel sum unused
+            rho_dot = np.empty(st.n)
+            sums_and_rate_loop(self.models.kernel, st.dim)(
+                xe, ve, self._ext(self.density_mass(), src).reshape(-1, 1), self._memo["h"],
+                st.rho_corr, np.ones(st.n, dtype=np.bool_), nl.offsets, nl.indices, st.n,
+                np.empty((st.n, 1)), rho_dot)
         rate = -rho_dot / st.rho
         if hoop_sums is not None:
             rate += st.rho_corr * hoop_sums[:, 1] / st.rho - ve[: st.n, 0] / st.x[:, 0]

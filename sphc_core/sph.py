@@ -58,27 +58,6 @@ def summation_density(x, m, h, rho_corr, rho_resid, offsets, nbrs, n_real, rho_o
         rho_out[i] = rho_corr[i] * s + rho_resid[i]
 
 
-def continuity_rate(x, v, m, h, rho_corr, offsets, nbrs, n_real, out):
-    """out_i = rho_corr_i sum_j m_j (v_i - v_j) . grad_i W(|x_i - x_j|, h_ij) (kg/m^3/s):
-    the rate of the summation density at fixed h, the continuity equation's (Monaghan 1992
-    Eq. 2.9). ``sph.h_evolution: continuity`` moves h with it."""
-    dim = space_dim()  # noqa: F821 (bound by specialize)
-    for i in prange(n_real):
-        s = 0.0
-        vxi = v[i, 0]
-        vyi = v[i, 1] if dim > 1 else 0.0
-        vzi = v[i, 2] if dim > 2 else 0.0
-        for k in range(offsets[i], offsets[i + 1]):
-            j = nbrs[k]
-            dx, dy, dz, r2 = pair_separation(x, i, j, dim)
-            if r2 == 0.0:
-                continue
-            vr = pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim)
-            r = math.sqrt(r2)
-            s += m[j] * kernel_dwdr(r, 0.5 * (h[i] + h[j]), dim) / r * vr
-        out[i] = rho_corr[i] * s
-
-
 def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_out, dedt_out,
                 mu_max_out, pair_out):
     """Momentum and energy equations (SPEC section 2; Monaghan 1992 Eqs. 3.4 and 4.1).
@@ -225,9 +204,11 @@ def kernel_sums(x, w, h, offsets, nbrs, n_real, out):
 def kernel_sums_and_rate(x, v, w, h, rho_corr, rate_rows, offsets, nbrs, n_real, out,
                          rate_out):
     """``kernel_sums`` and, in the same pass, for the rows with ``rate_rows[i]`` (0 for the
-    others) ``continuity_rate`` with the masses w[:, 0] and the velocities ``v``: the
-    cylindrical density with the continuity h (one walk through the lists instead of two).
-    Each sum is accumulated in the separate loops' order, so both come out bit for bit."""
+    others) the continuity rate of the density at fixed h with the masses m = w[:, 0] and
+    the velocities ``v``, rate_out_i = rho_corr_i sum_j m_j (v_i - v_j) . grad_i W(|x_i -
+    x_j|, h_ij) (kg/m^3/s; Monaghan 1992 Eq. 2.9), which ``sph.h_evolution: continuity``
+    moves h with: the cylindrical density and that rate in one walk through the lists.
+    The kernel sums are accumulated as in ``kernel_sums``, so they come out bit for bit."""
     dim = space_dim()  # noqa: F821 (bound by specialize)
     nc = w.shape[1]
     for i in prange(n_real):
@@ -269,12 +250,6 @@ def sums_loop(kernel, dim: int):
 def density_loop(kernel, dim: int):
     """``summation_density`` compiled for this kernel plugin and dimension."""
     return specialize(summation_density, parallel=True, kernel_w=kernel.functions()[0],
-                      space_dim=DIM_CONSTANTS[dim])
-
-
-def continuity_loop(kernel, dim: int):
-    """``continuity_rate`` compiled for this kernel plugin and dimension."""
-    return specialize(continuity_rate, parallel=True, kernel_dwdr=kernel.functions()[1],
                       space_dim=DIM_CONSTANTS[dim])
 
 
