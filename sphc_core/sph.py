@@ -31,6 +31,12 @@ def pair_separation(x, i, j, dim):
 
 
 @njit_inline
+def particle_velocity(v, i, dim):
+    """(vx, vy, vz) of particle i for ``pair_approach``; unused components are zero."""
+    return v[i, 0], v[i, 1] if dim > 1 else 0.0, v[i, 2] if dim > 2 else 0.0
+
+
+@njit_inline
 def pair_approach(vxi, vyi, vzi, v, j, dx, dy, dz, dim):
     """(v_i - v_j) . (x_i - x_j) for particle i's velocity components (unused ones zero)
     and the separation of ``pair_separation``: negative while the pair closes."""
@@ -77,9 +83,7 @@ def hydro_rates(x, v, m, h, rho, p, cs, offsets, nbrs, n_real, visc_coeffs, a_ou
         az = 0.0
         de = 0.0
         mu_max = 0.0
-        vxi = v[i, 0]
-        vyi = v[i, 1] if dim > 1 else 0.0
-        vzi = v[i, 2] if dim > 2 else 0.0
+        vxi, vyi, vzi = particle_velocity(v, i, dim)
         for k in range(offsets[i], offsets[i + 1]):
             j = nbrs[k]
             dx, dy, dz, r2 = pair_separation(x, i, j, dim)
@@ -217,9 +221,7 @@ def kernel_sums_and_rate(x, v, w, h, rho_corr, rate_rows, offsets, nbrs, n_real,
             out[i, c] = w[i, c] * w0
         rate = rate_rows[i]
         s = 0.0
-        vxi = v[i, 0]
-        vyi = v[i, 1] if dim > 1 else 0.0
-        vzi = v[i, 2] if dim > 2 else 0.0
+        vxi, vyi, vzi = particle_velocity(v, i, dim)
         for k in range(offsets[i], offsets[i + 1]):
             j = nbrs[k]
             dx, dy, dz, r2 = pair_separation(x, i, j, dim)
