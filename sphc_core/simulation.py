@@ -37,7 +37,6 @@ from .sph import (
     ring_loop,
     smoothing_length_from_density,
     sums_and_rate_loop,
-    sums_loop,
 )
 from .stages import EvalContext, Stage
 from .state import ParticleState, active_index
@@ -425,15 +424,13 @@ class Simulation:
         st = self.state
         w = self._ext(np.stack(weights, axis=1), src)
         out = np.zeros((st.n, len(weights)))
-        if rate is None:
-            sums_loop(self.models.kernel, st.dim)(xe, w, self._memo["h"], nl.offsets,
-                                                  nl.indices, st.n, out)
-            return out
+        v, rows = (xe, np.zeros(st.n, dtype=np.bool_)) if rate is None else rate
         rho_dot = np.empty(st.n)
         sums_and_rate_loop(self.models.kernel, st.dim)(
-            xe, rate[0], w, self._memo["h"], st.rho_corr, rate[1], nl.offsets, nl.indices,
-            st.n, out, rho_dot)
-        self._memo["rho_dot"] = rho_dot
+            xe, v, w, self._memo["h"], st.rho_corr, rows, nl.offsets, nl.indices, st.n, out,
+            rho_dot)
+        if rate is not None:
+            self._memo["rho_dot"] = rho_dot
         return out
 
     def _neighbours(self, x, v, h, due=None):

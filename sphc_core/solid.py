@@ -643,7 +643,7 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, pr, cs, vf, pm, rm, offsets, nbrs, 
 
     With ``hoop_w`` (extended, non-empty: cylindrical runs) it also sums
     hoop_out_i = sum_j hoop_w_j W_ij, self term included, for the hoop force
-    (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums``.
+    (``Simulation.add_ring_hoop``) in the same pass; the same sum as ``sph.kernel_sums_and_rate``'s.
     A non-empty ``pair_out`` (nnz, 4) gets every pair's terms (acceleration, de/dt) in its
     list slot, for ``sph.pair_kicks`` (block time steps)."""
     dim = space_dim()  # noqa: F821 (bound by specialize: a constant, its branches fold)

@@ -188,31 +188,15 @@ def ring_loop(kernel, viscosity):
                       visc_pi=viscosity.pair_function())
 
 
-def kernel_sums(x, w, h, offsets, nbrs, n_real, out):
-    """out[i, c] = sum_j w[j, c] W(|x_i - x_j|, h_ij), self term included: several kernel
-    sums in one pass over the neighbours (the cylindrical density and hoop terms)."""
-    dim = space_dim()  # noqa: F821 (bound by specialize)
-    nc = w.shape[1]
-    for i in prange(n_real):
-        w0 = kernel_w(0.0, h[i], dim)
-        for c in range(nc):
-            out[i, c] = w[i, c] * w0
-        for k in range(offsets[i], offsets[i + 1]):
-            j = nbrs[k]
-            r2 = pair_separation(x, i, j, dim)[3]
-            wk = kernel_w(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
-            for c in range(nc):
-                out[i, c] += w[j, c] * wk
-
-
 def kernel_sums_and_rate(x, v, w, h, rho_corr, rate_rows, offsets, nbrs, n_real, out,
                          rate_out):
-    """``kernel_sums`` and, in the same pass, for the rows with ``rate_rows[i]`` (0 for the
-    others) the continuity rate of the density at fixed h with the masses m = w[:, 0] and
-    the velocities ``v``, rate_out_i = rho_corr_i sum_j m_j (v_i - v_j) . grad_i W(|x_i -
-    x_j|, h_ij) (kg/m^3/s; Monaghan 1992 Eq. 2.9), which ``sph.h_evolution: continuity``
-    moves h with: the cylindrical density and that rate in one walk through the lists.
-    The kernel sums are accumulated as in ``kernel_sums``, so they come out bit for bit."""
+    """out[i, c] = sum_j w[j, c] W(|x_i - x_j|, h_ij), self term included: several kernel
+    sums in one pass over the neighbours (the cylindrical density and hoop terms); in the
+    same pass, for the rows with ``rate_rows[i]`` (0 for the others), the continuity rate
+    of the density at fixed h with the masses m = w[:, 0] and the velocities ``v``,
+    rate_out_i = rho_corr_i sum_j m_j (v_i - v_j) . grad_i W(|x_i - x_j|, h_ij)
+    (kg/m^3/s; Monaghan 1992 Eq. 2.9), which ``sph.h_evolution: continuity`` moves h
+    with."""
     dim = space_dim()  # noqa: F821 (bound by specialize)
     nc = w.shape[1]
     for i in prange(n_real):
@@ -240,12 +224,6 @@ def sums_and_rate_loop(kernel, dim: int):
     """``kernel_sums_and_rate`` compiled for this kernel plugin and dimension."""
     w, dw = kernel.functions()
     return specialize(kernel_sums_and_rate, parallel=True, kernel_w=w, kernel_dwdr=dw,
-                      space_dim=DIM_CONSTANTS[dim])
-
-
-def sums_loop(kernel, dim: int):
-    """``kernel_sums`` compiled for this kernel plugin and dimension."""
-    return specialize(kernel_sums, parallel=True, kernel_w=kernel.functions()[0],
                       space_dim=DIM_CONSTANTS[dim])
 
 
