@@ -269,6 +269,7 @@ class Simulation:
     stages: list[Stage] = field(default_factory=list)
 
     def __post_init__(self):
+        self._memo: dict = {}  # the current evaluation's ghost extensions (``_neighbours``)
         if not self.stages:
             self.stages = build_stages(self.deck, self.models)
         for stage in self.stages:

@@ -626,10 +626,10 @@ def tensor_rates(x, v, ma, mb, rinv, h, rho, pr, cs, vf, pm, rm, offsets, nbrs, 
 
     dv_i/dt = sum_j m_j [P_i + P_j + f^n (R_i + R_j) - (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) I]
               . grad_i W_ij,      P = S B / rho^2,  f = W(r_ij) / W(dp)
-
-    (``pr``: p / rho^2 of each particle, made once rather than for every pair)
     de_i/dt = sum_j m_j [(p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W
               - 1/2 v_ij . (P_i + P_j + f^n (R_i + R_j)) . grad_i W]
+
+    ``pr`` is p / rho^2 of each particle (extended), made once rather than for every pair.
 
     Pi_ij carries the viscosity's per-particle factor as (vf_i + vf_j) / 2 (1 without a
     switch). Every pair term is antisymmetric (momentum to round-off) and the stress and
